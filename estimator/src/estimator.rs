@@ -1,0 +1,599 @@
+//! The real-time estimator: one call per recorder frame, nothing allocated.
+//!
+//! Per frame the step (1) checks the sample and holds the last good one in
+//! its place if it is bad, so a NaN never enters the filter; (2) pushes every
+//! signal into a window of the same length; (3) at the window's centre takes
+//! smoothed values, Euler-angle rates and accelerations (or recorded rates);
+//! (4) forms the residual tyre force and moment about the CG; (5) solves the
+//! six-unknown equilibrium; (6) expresses the forces in runway axes and forms
+//! the friction coefficients and their uncertainty.
+
+use crate::aero::{aero_wrench, thrust_wrench, AeroState, Wrench};
+use crate::aircraft::{Aircraft, MAX_ENGINES};
+use crate::atmosphere::air_density_kg_m3;
+use crate::equilibrium::Equilibrium;
+use crate::filter::{SavitzkyGolay, Window, MAX_WINDOW};
+use crate::frames::{Body, EulerAngles, RunwayOrientation, Vec3};
+use crate::sample::{status, Estimate, FdrSample, GearEstimate};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+/// Settings of one estimator instance.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EstimatorConfig {
+    /// Recorder frame interval; samples must arrive at this spacing.
+    pub sample_interval_s: f64,
+    /// Filter window length in samples (odd, 3..=65). The delay is half of
+    /// one less than this, in samples.
+    pub filter_window_samples: usize,
+    /// Smooth every measured signal with the window (true) or only delay it
+    /// to stay in sync with the differentiated attitude (false).
+    pub smooth_measurements: bool,
+    pub runway: RunwayOrientation,
+    /// Minimum total normal load, as a fraction of the weight, for a valid estimate.
+    pub min_total_load_fraction: f64,
+    /// Minimum normal load on each gear, as a fraction of the weight.
+    pub min_gear_load_fraction: f64,
+    /// Minimum ground speed for a valid estimate.
+    pub min_ground_speed_mps: f64,
+    /// Use [`FdrSample::external_aero`] instead of the built-in model.
+    pub use_external_aero: bool,
+}
+
+impl Default for EstimatorConfig {
+    fn default() -> Self {
+        Self {
+            sample_interval_s: 0.125,
+            filter_window_samples: 9,
+            smooth_measurements: true,
+            runway: RunwayOrientation::default(),
+            min_total_load_fraction: 0.3,
+            min_gear_load_fraction: 0.02,
+            min_ground_speed_mps: 1.0,
+            use_external_aero: false,
+        }
+    }
+}
+
+/// A configuration or aircraft problem found when building an estimator.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum ConfigError {
+    #[error("estimator config: `{field}` = {value}: {reason}")]
+    Invalid {
+        field: &'static str,
+        value: String,
+        reason: &'static str,
+    },
+    #[error(transparent)]
+    Aircraft(#[from] crate::aircraft::AircraftError),
+}
+
+// Channel layout of the per-signal windows.
+const FX: usize = 0;
+const ROLL: usize = 3;
+const PITCH: usize = 4;
+const YAW: usize = 5;
+const P: usize = 6;
+const ALPHA: usize = 9;
+const BETA: usize = 10;
+const TAS: usize = 11;
+const GS: usize = 12;
+const PALT: usize = 13;
+const OAT: usize = 14;
+const THRUST: usize = 15;
+const MASS: usize = THRUST + MAX_ENGINES;
+const FLAP: usize = MASS + 1;
+const SPOILER: usize = MASS + 2;
+const HEIGHT: usize = MASS + 3;
+const EXT_F: usize = MASS + 4;
+const EXT_M: usize = EXT_F + 3;
+/// 1 when recorded rates were present, 0 otherwise.
+const HAS_RATES: usize = EXT_M + 3;
+const HAS_EXT: usize = HAS_RATES + 1;
+/// 1 ground, 0 air, -1 unknown.
+const ON_GROUND: usize = HAS_EXT + 1;
+const SAMPLE_OK: usize = ON_GROUND + 1;
+const TIME: usize = SAMPLE_OK + 1;
+const NCH: usize = TIME + 1;
+
+/// Causal friction estimator for one aircraft.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Estimator {
+    aircraft: Aircraft,
+    config: EstimatorConfig,
+    equilibrium: Equilibrium,
+    sg: SavitzkyGolay,
+    windows: Vec<Window>,
+    /// The last usable sample's channels (valid when `has_last_good`).
+    last_good: Vec<f64>,
+    has_last_good: bool,
+    scratch: Vec<f64>,
+    /// Raw Euler angles of the last good sample and the unwrap offsets.
+    last_raw_euler: Option<[f64; 3]>,
+    euler_offset: [f64; 3],
+}
+
+impl Estimator {
+    pub fn new(aircraft: Aircraft, config: EstimatorConfig) -> Result<Self, ConfigError> {
+        aircraft.validate("(in memory)")?;
+        let bad = |field, value: String, reason| Err(ConfigError::Invalid { field, value, reason });
+        if !(config.sample_interval_s.is_finite() && config.sample_interval_s > 0.0) {
+            return bad(
+                "sample_interval_s",
+                format!("{}", config.sample_interval_s),
+                "must be positive",
+            );
+        }
+        let n = config.filter_window_samples;
+        if !(3..=MAX_WINDOW).contains(&n) || n.is_multiple_of(2) {
+            return bad(
+                "filter_window_samples",
+                format!("{n}"),
+                "must be odd, from 3 to 65",
+            );
+        }
+        for (field, v) in [
+            ("min_total_load_fraction", config.min_total_load_fraction),
+            ("min_gear_load_fraction", config.min_gear_load_fraction),
+            ("min_ground_speed_mps", config.min_ground_speed_mps),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return bad(field, format!("{v}"), "must be zero or positive");
+            }
+        }
+        if !(config.runway.heading_rad.is_finite() && config.runway.gradient_rad.abs() < 0.2) {
+            return bad(
+                "runway",
+                format!("{:?}", config.runway),
+                "heading must be finite and gradient below 0.2 rad",
+            );
+        }
+        let sg = SavitzkyGolay::new(n, config.sample_interval_s).expect("checked above");
+        let equilibrium = Equilibrium::new(
+            aircraft.gear_contacts_from_cg(),
+            aircraft.static_gear_loads_n(aircraft.mass.mass_kg),
+        )
+        .ok_or(ConfigError::Invalid {
+            field: "aircraft.gear",
+            value: "contact points".into(),
+            reason: "gear geometry makes the equilibrium singular",
+        })?;
+        Ok(Self {
+            aircraft,
+            config,
+            equilibrium,
+            sg,
+            windows: vec![Window::new(n); NCH],
+            last_good: vec![0.0; NCH],
+            has_last_good: false,
+            scratch: vec![0.0; NCH],
+            last_raw_euler: None,
+            euler_offset: [0.0; 3],
+        })
+    }
+
+    pub fn aircraft(&self) -> &Aircraft {
+        &self.aircraft
+    }
+    pub fn config(&self) -> &EstimatorConfig {
+        &self.config
+    }
+    /// How far each estimate lags the newest input.
+    pub fn delay_s(&self) -> f64 {
+        self.sg.delay_s()
+    }
+    pub fn delay_samples(&self) -> usize {
+        self.sg.delay_samples()
+    }
+
+    /// Back to the freshly constructed state.
+    pub fn reset(&mut self) {
+        self.windows.iter_mut().for_each(Window::clear);
+        self.has_last_good = false;
+        self.last_good.iter_mut().for_each(|v| *v = 0.0);
+        self.scratch.iter_mut().for_each(|v| *v = 0.0);
+        self.last_raw_euler = None;
+        self.euler_offset = [0.0; 3];
+    }
+
+    /// Range and finiteness check of one sample; `false` means do not use it.
+    pub fn sample_is_usable(&self, s: &FdrSample) -> bool {
+        let thrust_limit = 4.0
+            * self
+                .aircraft
+                .engines
+                .iter()
+                .map(|e| e.max_thrust_n)
+                .fold(0.0, f64::max);
+        let finite_in = |v: f64, lo: f64, hi: f64| v.is_finite() && v >= lo && v <= hi;
+        let f = &s.specific_force_body_mps2;
+        f.is_finite()
+            && f.norm() < 100.0
+            && s.time_s.is_finite()
+            && finite_in(s.attitude.roll_rad, -PI, PI)
+            && finite_in(s.attitude.pitch_rad, -FRAC_PI_2, FRAC_PI_2)
+            && finite_in(s.attitude.yaw_rad, -TAU, TAU)
+            && s.body_rates_radps
+                .is_none_or(|w| w.is_finite() && w.norm() < 10.0)
+            && finite_in(s.alpha_rad, -FRAC_PI_2, FRAC_PI_2)
+            && finite_in(s.beta_rad, -FRAC_PI_2, FRAC_PI_2)
+            && finite_in(s.true_airspeed_mps, 0.0, 400.0)
+            && finite_in(s.ground_speed_mps, 0.0, 400.0)
+            && finite_in(s.pressure_altitude_m, -1_000.0, 11_000.0)
+            && finite_in(s.outside_air_temperature_k, 150.0, 350.0)
+            && s.net_thrust_n
+                .iter()
+                .all(|t| finite_in(*t, -thrust_limit, thrust_limit))
+            && finite_in(s.mass_kg, 1.0, 1.0e6)
+            && finite_in(s.flap_rad, -0.1, FRAC_PI_2)
+            && finite_in(s.spoiler_fraction, 0.0, 1.0)
+            && s.height_above_runway_m
+                .is_none_or(|h| finite_in(h, -1.0, 10_000.0))
+            && s.external_aero
+                .is_none_or(|e| e.force_body_n.is_finite() && e.moment_body_n_m.is_finite())
+            && s.brake_pressure_pa
+                .is_none_or(|b| b.iter().all(|p| p.is_finite()))
+    }
+
+    fn unwrap_euler(&mut self, e: &EulerAngles) -> [f64; 3] {
+        let raw = [e.roll_rad, e.pitch_rad, e.yaw_rad];
+        if let Some(last) = self.last_raw_euler {
+            for i in [0, 2] {
+                let d = raw[i] - last[i];
+                if d > PI {
+                    self.euler_offset[i] -= TAU;
+                } else if d < -PI {
+                    self.euler_offset[i] += TAU;
+                }
+            }
+        }
+        self.last_raw_euler = Some(raw);
+        [
+            raw[0] + self.euler_offset[0],
+            raw[1],
+            raw[2] + self.euler_offset[2],
+        ]
+    }
+
+    fn channels(&mut self, s: &FdrSample) {
+        let e = self.unwrap_euler(&s.attitude);
+        let c = &mut self.scratch;
+        c[FX..FX + 3].copy_from_slice(&s.specific_force_body_mps2.to_array());
+        c[ROLL..ROLL + 3].copy_from_slice(&e);
+        c[P..P + 3].copy_from_slice(&s.body_rates_radps.unwrap_or_default().to_array());
+        c[ALPHA] = s.alpha_rad;
+        c[BETA] = s.beta_rad;
+        c[TAS] = s.true_airspeed_mps;
+        c[GS] = s.ground_speed_mps;
+        c[PALT] = s.pressure_altitude_m;
+        c[OAT] = s.outside_air_temperature_k;
+        c[THRUST..THRUST + MAX_ENGINES].copy_from_slice(&s.net_thrust_n);
+        c[MASS] = s.mass_kg;
+        c[FLAP] = s.flap_rad;
+        c[SPOILER] = s.spoiler_fraction;
+        c[HEIGHT] = s
+            .height_above_runway_m
+            .unwrap_or(self.aircraft.geometry.wing_height_on_ground_m);
+        let ext = s.external_aero.unwrap_or_default();
+        c[EXT_F..EXT_F + 3].copy_from_slice(&ext.force_body_n.to_array());
+        c[EXT_M..EXT_M + 3].copy_from_slice(&ext.moment_body_n_m.to_array());
+        c[HAS_RATES] = if s.body_rates_radps.is_some() { 1.0 } else { 0.0 };
+        c[HAS_EXT] = if s.external_aero.is_some() { 1.0 } else { 0.0 };
+        c[ON_GROUND] = match s.on_ground {
+            Some(true) => 1.0,
+            Some(false) => 0.0,
+            None => -1.0,
+        };
+        c[SAMPLE_OK] = 1.0;
+        c[TIME] = s.time_s;
+    }
+
+    /// Feed one recorder frame; returns the estimate for the frame
+    /// [`Self::delay_samples`] frames earlier.
+    pub fn step(&mut self, s: &FdrSample) -> Estimate {
+        if self.sample_is_usable(s) {
+            self.channels(s);
+            self.last_good.copy_from_slice(&self.scratch);
+            self.has_last_good = true;
+        } else {
+            // Hold the last good sample in the bad one's place, marked bad,
+            // with the bad sample's time if it has one.
+            if !self.has_last_good {
+                return Estimate {
+                    time_s: if s.time_s.is_finite() { s.time_s } else { 0.0 },
+                    status: status::INPUT_INVALID | status::WARMING_UP,
+                    ..Estimate::default()
+                };
+            }
+            self.scratch.copy_from_slice(&self.last_good);
+            self.scratch[SAMPLE_OK] = 0.0;
+            if s.time_s.is_finite() {
+                self.scratch[TIME] = s.time_s;
+            }
+        }
+        for (w, v) in self.windows.iter_mut().zip(self.scratch.iter()) {
+            w.push(*v);
+        }
+        if !self.windows[TIME].is_full() {
+            return Estimate {
+                time_s: s.time_s,
+                status: status::WARMING_UP,
+                ..Estimate::default()
+            };
+        }
+        self.evaluate()
+    }
+
+    fn value(&self, ch: usize) -> f64 {
+        if self.config.smooth_measurements {
+            self.sg.apply(&self.windows[ch]).0
+        } else {
+            self.sg.centre(&self.windows[ch])
+        }
+    }
+    fn value3(&self, ch: usize) -> Vec3<Body> {
+        Vec3::new(self.value(ch), self.value(ch + 1), self.value(ch + 2))
+    }
+    fn centre(&self, ch: usize) -> f64 {
+        self.sg.centre(&self.windows[ch])
+    }
+    fn window_all(&self, ch: usize, v: f64) -> bool {
+        (0..self.sg.len()).all(|i| self.windows[ch].get(i) == v)
+    }
+
+    /// Rates and angular accelerations at the window centre.
+    fn rates(&self) -> (EulerAngles, Vec3<Body>, Vec3<Body>) {
+        let (phi, dphi, ddphi) = self.sg.apply(&self.windows[ROLL]);
+        let (theta, dtheta, ddtheta) = self.sg.apply(&self.windows[PITCH]);
+        let (psi, dpsi, ddpsi) = self.sg.apply(&self.windows[YAW]);
+        let att = EulerAngles::new(phi, theta, psi);
+        if self.window_all(HAS_RATES, 1.0) {
+            let mut w = [0.0; 3];
+            let mut wd = [0.0; 3];
+            for i in 0..3 {
+                let (v, d, _) = self.sg.apply(&self.windows[P + i]);
+                w[i] = if self.config.smooth_measurements {
+                    v
+                } else {
+                    self.centre(P + i)
+                };
+                wd[i] = d;
+            }
+            return (att, Vec3::from_array(w), Vec3::from_array(wd));
+        }
+        // Body rates from Euler-angle rates (3-2-1 kinematics) and their
+        // exact time derivative.
+        let (sf, cf) = phi.sin_cos();
+        let (st, ct) = theta.sin_cos();
+        let p = dphi - dpsi * st;
+        let q = dtheta * cf + dpsi * sf * ct;
+        let r = -dtheta * sf + dpsi * cf * ct;
+        let pd = ddphi - ddpsi * st - dpsi * dtheta * ct;
+        let qd = ddtheta * cf - dtheta * dphi * sf + ddpsi * sf * ct + dpsi * dphi * cf * ct
+            - dpsi * dtheta * sf * st;
+        let rd = -ddtheta * sf - dtheta * dphi * cf + ddpsi * cf * ct
+            - dpsi * dphi * sf * ct
+            - dpsi * dtheta * cf * st;
+        (att, Vec3::new(p, q, r), Vec3::new(pd, qd, rd))
+    }
+
+    fn evaluate(&self) -> Estimate {
+        let ac = &self.aircraft;
+        let time_s = self.centre(TIME);
+        let sample_ok = self.centre(SAMPLE_OK) == 1.0;
+        let (attitude, omega, omega_dot) = self.rates();
+        let mass_kg = self.value(MASS);
+
+        // Specific force at the CG from the accelerometer's.
+        let mut f_cg = self.value3(FX);
+        if let Some(r) = ac.accelerometer_from_cg() {
+            f_cg = f_cg - omega_dot.cross(&r) - omega.cross(&omega.cross(&r));
+        }
+
+        let mut status_bits = 0;
+        let aero = if self.config.use_external_aero {
+            if !self.window_all(HAS_EXT, 1.0) {
+                status_bits |= status::NO_EXTERNAL_AERO;
+            }
+            Wrench {
+                force_n: self.value3(EXT_F),
+                moment_n_m: self.value3(EXT_M),
+            }
+        } else {
+            aero_wrench(
+                ac,
+                &AeroState {
+                    alpha_rad: self.value(ALPHA),
+                    beta_rad: self.value(BETA),
+                    true_airspeed_mps: self.value(TAS).max(0.0),
+                    air_density_kg_m3: air_density_kg_m3(self.value(PALT), self.value(OAT)),
+                    flap_rad: self.value(FLAP),
+                    spoiler_fraction: self.value(SPOILER).clamp(0.0, 1.0),
+                    body_rates_radps: omega,
+                    height_above_ground_m: self.value(HEIGHT),
+                },
+            )
+        };
+        let mut thrust_n = [0.0; MAX_ENGINES];
+        for (i, t) in thrust_n.iter_mut().enumerate() {
+            *t = self.value(THRUST + i);
+        }
+        let thrust = thrust_wrench(ac, &thrust_n);
+
+        // Residual tyre wrench about the CG, body axes.
+        let inertia = ac.inertia_kg_m2();
+        let w = omega.na();
+        let h_dot = inertia * omega_dot.na() + w.cross(&(inertia * w));
+        let tyre_force = f_cg * mass_kg - aero.force_n - thrust.force_n;
+        let tyre_moment = Vec3::<Body>::from_na(h_dot) - aero.moment_n_m - thrust.moment_n_m;
+        let g = self.equilibrium.solve(tyre_force, tyre_moment);
+
+        // Per-gear body-axis forces: the lumped longitudinal friction and the
+        // main lateral force are shared in proportion to normal load.
+        let n_body = [-g.nose_z_n, -g.left_z_n, -g.right_z_n];
+        let n_sum: f64 = n_body.iter().sum();
+        let share = |i: usize| {
+            if n_sum.abs() > 1.0 {
+                n_body[i] / n_sum
+            } else {
+                1.0 / 3.0
+            }
+        };
+        let main_sum = n_body[1] + n_body[2];
+        let main_share = |i: usize| {
+            if main_sum.abs() > 1.0 {
+                n_body[i] / main_sum
+            } else {
+                0.5
+            }
+        };
+        let body_forces = [
+            Vec3::<Body>::new(g.longitudinal_x_n * share(0), g.nose_lateral_y_n, g.nose_z_n),
+            Vec3::new(
+                g.longitudinal_x_n * share(1),
+                g.main_lateral_y_n * main_share(1),
+                g.left_z_n,
+            ),
+            Vec3::new(
+                g.longitudinal_x_n * share(2),
+                g.main_lateral_y_n * main_share(2),
+                g.right_z_n,
+            ),
+        ];
+
+        // Runway axes, then along and across the heading in the runway plane.
+        let c_rb = self.config.runway.body_to_runway(&attitude);
+        let x_rwy = c_rb * Vec3::<Body>::new(1.0, 0.0, 0.0);
+        let (s_h, c_h) = x_rwy.y().atan2(x_rwy.x()).sin_cos();
+        let mut gear = [GearEstimate::default(); 3];
+        for (ge, fb) in gear.iter_mut().zip(body_forces.iter()) {
+            let fr = c_rb * *fb;
+            ge.force_runway_n = fr;
+            ge.normal_load_n = -fr.z();
+            ge.longitudinal_friction_n = -(fr.x() * c_h + fr.y() * s_h);
+            ge.lateral_friction_n = -fr.x() * s_h + fr.y() * c_h;
+        }
+        let total_n: f64 = gear.iter().map(|g| g.normal_load_n).sum();
+        let long: f64 = gear.iter().map(|g| g.longitudinal_friction_n).sum();
+        let lat: f64 = gear.iter().map(|g| g.lateral_friction_n).sum();
+        let gs = self.value(GS);
+        let nose = &ac.gear.nose.tyre;
+        let nose_rr =
+            (nose.rolling_resistance + nose.rolling_resistance_per_mps * gs) * gear[0].normal_load_n;
+        let main_n = gear[1].normal_load_n + gear[2].normal_load_n;
+
+        // Validity.
+        let weight = mass_kg * crate::G0_MPS2;
+        if !sample_ok {
+            status_bits |= status::INPUT_INVALID;
+        }
+        if self.centre(ON_GROUND) == 0.0 {
+            status_bits |= status::AIRBORNE;
+        }
+        if total_n.is_nan() || total_n <= self.config.min_total_load_fraction * weight {
+            status_bits |= status::LOW_TOTAL_LOAD;
+        }
+        if !gear
+            .iter()
+            .all(|g| g.normal_load_n > self.config.min_gear_load_fraction * weight)
+        {
+            status_bits |= status::GEAR_UNLOADED;
+        }
+        if gs.is_nan() || gs < self.config.min_ground_speed_mps {
+            status_bits |= status::LOW_SPEED;
+        }
+        let finite = long.is_finite() && lat.is_finite() && total_n.is_finite();
+        if !finite {
+            status_bits |= status::INPUT_INVALID;
+        }
+        let valid = status_bits == 0;
+
+        // First-order, uncorrelated uncertainty of mu_longitudinal.
+        let u = &ac.uncertainty;
+        let sig_f = mass_kg * u.specific_force_mps2;
+        let comp = |m_f: f64, a: f64, t: f64| {
+            (sig_f.powi(2)
+                + (m_f * u.mass_fraction).powi(2)
+                + (a * u.aero_force_fraction).powi(2)
+                + (t * u.thrust_fraction).powi(2))
+            .sqrt()
+        };
+        let sig_x = comp(mass_kg * f_cg.x(), aero.force_n.x(), thrust.force_n.x());
+        let sig_z = comp(mass_kg * f_cg.z(), aero.force_n.z(), thrust.force_n.z());
+        let mu = if valid { long / total_n } else { 0.0 };
+
+        let (tyre_force, tyre_moment) = if finite {
+            (tyre_force, tyre_moment)
+        } else {
+            (Vec3::zero(), Vec3::zero())
+        };
+        Estimate {
+            time_s,
+            valid,
+            status: status_bits,
+            gear: if finite {
+                gear
+            } else {
+                [GearEstimate::default(); 3]
+            },
+            total_normal_load_n: if finite { total_n } else { 0.0 },
+            longitudinal_friction_n: if finite { long } else { 0.0 },
+            lateral_friction_n: if finite { lat } else { 0.0 },
+            mu_longitudinal: mu,
+            mu_lateral: if valid { lat / total_n } else { 0.0 },
+            mu_braking: if valid { (long - nose_rr) / main_n } else { 0.0 },
+            mu_longitudinal_sigma: if valid {
+                (sig_x.powi(2) + (mu * sig_z).powi(2)).sqrt() / total_n
+            } else {
+                0.0
+            },
+            tyre_force_body_n: tyre_force,
+            tyre_moment_body_n_m: tyre_moment,
+            body_rates_radps: if finite { omega } else { Vec3::zero() },
+            body_angular_accel_radps2: if finite { omega_dot } else { Vec3::zero() },
+        }
+    }
+}
+
+/// Offline, zero-phase estimate of a whole recording: the same symmetric
+/// window, centred on every sample, with the record's ends extended by
+/// holding the first and last samples, so every input time gets an estimate
+/// and no output lags its input.
+pub fn estimate_offline(
+    aircraft: Aircraft,
+    config: EstimatorConfig,
+    samples: &[FdrSample],
+) -> Result<Vec<Estimate>, ConfigError> {
+    let mut est = Estimator::new(aircraft, config)?;
+    let h = est.delay_samples();
+    let dt = est.config.sample_interval_s;
+    let mut out = Vec::with_capacity(samples.len());
+    let (Some(first), Some(last)) = (samples.first(), samples.last()) else {
+        return Ok(out);
+    };
+    for k in (1..=h).rev() {
+        let mut s = *first;
+        s.time_s -= k as f64 * dt;
+        est.step(&s);
+    }
+    let push = |e: Estimate, out: &mut Vec<Estimate>| {
+        if out.len() < samples.len() {
+            out.push(e);
+        }
+    };
+    for s in samples {
+        let e = est.step(s);
+        if out.is_empty() && e.status & status::WARMING_UP != 0 {
+            continue;
+        }
+        push(e, &mut out);
+    }
+    for k in 1..=h {
+        let mut s = *last;
+        s.time_s += k as f64 * dt;
+        let e = est.step(&s);
+        push(e, &mut out);
+    }
+    Ok(out)
+}

@@ -1,0 +1,108 @@
+//! What goes in and what comes out of one estimator step.
+
+use crate::aircraft::MAX_ENGINES;
+use crate::frames::{Body, EulerAngles, Runway, Vec3};
+use serde::{Deserialize, Serialize};
+
+/// Aerodynamic force and moment supplied by another tool's model, about the
+/// CG in body axes, used instead of the built-in build-up when configured.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ExternalAero {
+    pub force_body_n: Vec3<Body>,
+    pub moment_body_n_m: Vec3<Body>,
+}
+
+/// One flight-data-recorder frame, converted to SI at the edge.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct FdrSample {
+    pub time_s: f64,
+    /// Accelerometer specific force (non-gravitational acceleration), body
+    /// axes: at rest on level ground it reads (0, 0, -g).
+    pub specific_force_body_mps2: Vec3<Body>,
+    /// Attitude relative to NED; yaw is true heading.
+    pub attitude: EulerAngles,
+    /// Body rates when the aircraft records them; otherwise derived from the
+    /// Euler angles.
+    pub body_rates_radps: Option<Vec3<Body>>,
+    pub alpha_rad: f64,
+    pub beta_rad: f64,
+    pub true_airspeed_mps: f64,
+    pub ground_speed_mps: f64,
+    pub pressure_altitude_m: f64,
+    pub outside_air_temperature_k: f64,
+    /// Net thrust per engine along its thrust line, negative in reverse.
+    pub net_thrust_n: [f64; MAX_ENGINES],
+    pub mass_kg: f64,
+    pub flap_rad: f64,
+    /// Spoiler deployment, 0 stowed to 1 fully deployed.
+    pub spoiler_fraction: f64,
+    /// Left and right brake pressures, recorded for the report only.
+    pub brake_pressure_pa: Option<[f64; 2]>,
+    /// Air/ground discrete: `Some(true)` on ground.
+    pub on_ground: Option<bool>,
+    /// Height of the aerodynamic reference above the runway for ground
+    /// effect; the aircraft file's on-ground value when absent.
+    pub height_above_runway_m: Option<f64>,
+    pub external_aero: Option<ExternalAero>,
+}
+
+/// Reasons an estimate is not valid, as bits.
+pub mod status {
+    /// The filter window has not filled yet.
+    pub const WARMING_UP: u32 = 1 << 0;
+    /// The input sample this estimate refers to had a non-finite or out-of-range value.
+    pub const INPUT_INVALID: u32 = 1 << 1;
+    /// The air/ground discrete said air.
+    pub const AIRBORNE: u32 = 1 << 2;
+    /// Total normal load below the configured fraction of the weight.
+    pub const LOW_TOTAL_LOAD: u32 = 1 << 3;
+    /// One gear's normal load below the configured fraction of the weight.
+    pub const GEAR_UNLOADED: u32 = 1 << 4;
+    /// Ground speed below the configured minimum.
+    pub const LOW_SPEED: u32 = 1 << 5;
+    /// External aerodynamics configured but not supplied.
+    pub const NO_EXTERNAL_AERO: u32 = 1 << 6;
+}
+
+/// Forces on one gear leg (N). Friction is positive when it retards the
+/// aircraft (longitudinal) or pushes it right (lateral), in the runway plane
+/// along and across the aircraft's heading.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct GearEstimate {
+    pub normal_load_n: f64,
+    pub longitudinal_friction_n: f64,
+    pub lateral_friction_n: f64,
+    /// Tyre force on the aircraft, runway axes.
+    pub force_runway_n: Vec3<Runway>,
+}
+
+/// One estimator output.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Estimate {
+    /// Time of the input sample this estimate describes (the newest input
+    /// time less the filter delay).
+    pub time_s: f64,
+    pub valid: bool,
+    /// [`status`] bits; zero when valid.
+    pub status: u32,
+    /// Nose, left main, right main.
+    pub gear: [GearEstimate; 3],
+    pub total_normal_load_n: f64,
+    pub longitudinal_friction_n: f64,
+    pub lateral_friction_n: f64,
+    /// Total longitudinal friction over total normal reaction (thesis definition).
+    pub mu_longitudinal: f64,
+    /// Total lateral friction over total normal reaction.
+    pub mu_lateral: f64,
+    /// Main-gear braking coefficient: longitudinal friction less the unbraked
+    /// nose wheel's rolling resistance, over the main-gear normal load.
+    pub mu_braking: f64,
+    /// One-sigma uncertainty of `mu_longitudinal` (first order, uncorrelated).
+    pub mu_longitudinal_sigma: f64,
+    /// Tyre force and moment about the CG (the equilibrium's right-hand side).
+    pub tyre_force_body_n: Vec3<Body>,
+    pub tyre_moment_body_n_m: Vec3<Body>,
+    /// Body rates and angular accelerations the step used.
+    pub body_rates_radps: Vec3<Body>,
+    pub body_angular_accel_radps2: Vec3<Body>,
+}

@@ -1,0 +1,139 @@
+//! Frame and sign conventions, each pinned by a hand-checked number.
+mod common;
+use common::rel;
+use runway_friction_estimator::{
+    Aircraft, Estimate, Estimator, EstimatorConfig, EulerAngles, FdrSample, RunwayOrientation, Vec3, G0_MPS2,
+};
+
+/// A sample of an aircraft with no airspeed and no thrust: only tyres act.
+fn still(fx: f64, fy: f64, yaw: f64) -> FdrSample {
+    FdrSample {
+        specific_force_body_mps2: Vec3::new(fx, fy, -G0_MPS2),
+        attitude: EulerAngles::new(0.0, 0.0, yaw),
+        ground_speed_mps: 20.0,
+        outside_air_temperature_k: 288.15,
+        mass_kg: 6400.0,
+        on_ground: Some(true),
+        ..FdrSample::default()
+    }
+}
+
+fn settle(s: FdrSample, cfg: EstimatorConfig) -> Estimate {
+    let mut est = Estimator::new(Aircraft::default_bizjet(), cfg).unwrap();
+    let mut e = Estimate::default();
+    for k in 0..20 {
+        e = est.step(&FdrSample {
+            time_s: k as f64 * 0.125,
+            ..s
+        });
+    }
+    e
+}
+
+#[test]
+fn at_rest_loads_split_by_cg_position() {
+    // W = 6400 kg * 9.80665 = 62 762.56 N; nose arm 5.0 m, main arm 0.5 m:
+    // nose 62 762.56 * 0.5 / 5.5 = 5 705.687 N, each main 28 528.436 N.
+    let e = settle(still(0.0, 0.0, 0.0), EstimatorConfig::default());
+    assert!(
+        (e.gear[0].normal_load_n - 5_705.687).abs() < 1e-3,
+        "{}",
+        e.gear[0].normal_load_n
+    );
+    assert!((e.gear[1].normal_load_n - 28_528.436).abs() < 1e-3);
+    assert!((e.gear[2].normal_load_n - 28_528.436).abs() < 1e-3);
+    assert!(e.mu_longitudinal.abs() < 1e-12);
+}
+
+#[test]
+fn deceleration_is_positive_friction_and_loads_the_nose() {
+    // fx = -3 m/s^2: friction 6400 * 3 = 19 200 N retarding, mu = 19 200 /
+    // 62 762.56 = 0.305915. The friction acts 1.85 m below the CG, pitching
+    // the nose down by 1.85 * 19 200 = 35 520 N m, which the 5.5 m wheelbase
+    // turns into 6 458.18 N more on the nose: 12 163.87 N.
+    let e = settle(still(-3.0, 0.0, 0.0), EstimatorConfig::default());
+    assert!(e.valid);
+    assert!((e.longitudinal_friction_n - 19_200.0).abs() < 1e-6);
+    assert!(
+        (e.mu_longitudinal - 0.305_915).abs() < 1e-6,
+        "{}",
+        e.mu_longitudinal
+    );
+    assert!(
+        (e.gear[0].normal_load_n - 12_163.87).abs() < 1e-2,
+        "{}",
+        e.gear[0].normal_load_n
+    );
+    // Braking mu: less the nose's 0.02 rolling resistance, over the mains.
+    let nose_rr = 0.02 * e.gear[0].normal_load_n;
+    let main = e.gear[1].normal_load_n + e.gear[2].normal_load_n;
+    assert!(rel(e.mu_braking, (19_200.0 - nose_rr) / main) < 1e-12);
+}
+
+#[test]
+fn rightward_tyre_force_is_positive_lateral_friction() {
+    // fy = +0.5 m/s^2 with no aero: tyres push right with 3 200 N,
+    // mu_lateral = 3 200 / 62 762.56 = 0.050986.
+    let e = settle(still(0.0, 0.5, 0.0), EstimatorConfig::default());
+    assert!((e.lateral_friction_n - 3_200.0).abs() < 1e-6);
+    assert!((e.mu_lateral - 0.050_986).abs() < 1e-6);
+}
+
+#[test]
+fn runway_frame_follows_the_runway_heading() {
+    // Runway 09 (heading east), aircraft heading east and braking: the tyre
+    // force points west in NED but along -x in runway axes.
+    let cfg = EstimatorConfig {
+        runway: RunwayOrientation {
+            heading_rad: 90f64.to_radians(),
+            gradient_rad: 0.0,
+        },
+        ..EstimatorConfig::default()
+    };
+    let e = settle(still(-3.0, 0.0, 90f64.to_radians()), cfg);
+    let f: f64 = e.gear.iter().map(|g| g.force_runway_n.x()).sum();
+    assert!((f + 19_200.0).abs() < 1e-6, "{f}");
+    // 5 deg crab to the right of the runway: the along-heading friction is
+    // unchanged, the runway-x component is 19 200 cos 5 deg.
+    let e = settle(still(-3.0, 0.0, 95f64.to_radians()), cfg_clone(90.0));
+    let f: f64 = e.gear.iter().map(|g| g.force_runway_n.x()).sum();
+    assert!((f + 19_200.0 * 5f64.to_radians().cos()).abs() < 1e-6);
+    assert!((e.longitudinal_friction_n - 19_200.0).abs() < 1e-6);
+}
+
+fn cfg_clone(heading_deg: f64) -> EstimatorConfig {
+    EstimatorConfig {
+        runway: RunwayOrientation {
+            heading_rad: heading_deg.to_radians(),
+            gradient_rad: 0.0,
+        },
+        ..EstimatorConfig::default()
+    }
+}
+
+#[test]
+fn headwind_aero_drag_is_not_counted_as_friction() {
+    // Same deceleration with aero drag: friction is what is left over.
+    let mut s = still(-3.0, 0.0, 0.0);
+    s.true_airspeed_mps = 45.0;
+    s.ground_speed_mps = 45.0;
+    s.flap_rad = 0.61;
+    s.spoiler_fraction = 1.0;
+    let e = settle(s, EstimatorConfig::default());
+    assert!(e.valid);
+    assert!(
+        e.longitudinal_friction_n < 19_200.0 - 1_000.0,
+        "{}",
+        e.longitudinal_friction_n
+    );
+}
+
+#[test]
+fn airborne_discrete_makes_the_estimate_invalid() {
+    let mut s = still(-3.0, 0.0, 0.0);
+    s.on_ground = Some(false);
+    let e = settle(s, EstimatorConfig::default());
+    assert!(!e.valid);
+    assert_ne!(e.status & runway_friction_estimator::status::AIRBORNE, 0);
+    assert_eq!(e.mu_longitudinal, 0.0);
+}

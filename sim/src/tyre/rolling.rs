@@ -1,0 +1,104 @@
+//! Rolling resistance: carcass hysteresis plus contaminant drag (Balkwill).
+//!
+//! Reconstruction (the thesis's equations were lost, its Table 1 constants
+//! survived):
+//!
+//! **Carcass hysteresis.** Table 1 prints two "constants in the definition of
+//! the rolling friction coefficient", `3.7699e-3 N^-1/3` and
+//! `4.608e-5 N^-1/3 m^-1` (English `2.31e-5 lbf^-1/3 ft^-1`). The two unit
+//! systems agree only if the second constant multiplies a speed (the table
+//! gives the main-gear speed in ft/s), and the `N^-1/3` says both multiply
+//! `F_z^(1/3)`. Table 1 also lists atmospheric pressure, which only makes
+//! sense as the scale for inflation pressure. We therefore take
+//!
+//! `mu_carcass = (K0 + K1 V) * (F_z * A_main / A)^(1/3) * p_atm / p`
+//!
+//! with `A = w D` the tyre's frontal "size". The `A_main / A` factor is our
+//! estimate of the size dependence (hysteresis loss grows with deflection,
+//! i.e. with load per unit tyre size); it is exactly 1 for the main tyre, so
+//! the printed constants are used as printed. For the thesis's test reaction
+//! (28537.7 N) this gives 0.012-0.020 (main) and 0.019-0.031 (nose) over
+//! 0-50 m/s, inside the 0.01-0.05 span of Figures 5-6.
+//!
+//! **Contaminant drag.** Pressure drag of the contaminant pushed ahead of
+//! the tyre, `0.5 rho V^2 C_D w d` (the CS-25 AMC 25.1591 displacement-drag
+//! form), plus skin friction along the wetted arc of the tyre, whose chord
+//! is `2 sqrt(D d)` for `d << D`. The second term is where the tyre diameter
+//! enters. Hydroplaning (drag falling off above `9 sqrt(p_psi)` kt) is not
+//! modelled: the thesis's wet case is a thin film where it is negligible.
+//!
+//! The third Balkwill source, braking friction, is in [`super::braking`].
+
+use super::{check_dynamic_inputs, InvalidParameter, Surface, Tyre, ATMOSPHERIC_PRESSURE_PA};
+
+/// Speed-independent carcass constant, N^-1/3 (thesis Table 1, as printed).
+pub const CARCASS_K0_PER_CBRT_N: f64 = 3.7699e-3;
+
+/// Speed-proportional carcass constant, N^-1/3 (m/s)^-1 (thesis Table 1,
+/// printed as "N^-1/3 m^-1"; its English twin 2.31e-5 lbf^-1/3 ft^-1
+/// converts to it exactly when read per ft/s, see the module doc).
+pub const CARCASS_K1_PER_CBRT_N_PER_MPS: f64 = 4.608e-5;
+
+/// Displacement (pressure) drag coefficient of a contaminant layer ahead of
+/// the tyre: 0.75, the value CS-25 AMC 25.1591 gives for water and slush.
+pub const DISPLACEMENT_DRAG_COEFFICIENT: f64 = 0.75;
+
+/// Skin-friction coefficient of the contaminant along the wetted tyre arc.
+/// Estimated (turbulent flat-plate order of magnitude, 0.003-0.005).
+pub const CONTAMINANT_SKIN_FRICTION_COEFFICIENT: f64 = 0.004;
+
+/// The two rolling-resistance sources as coefficients (force / load).
+/// Both are magnitudes; the force opposes the wheel-centre ground velocity.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RollingResistance {
+    /// Carcass hysteresis coefficient.
+    pub carcass: f64,
+    /// Contaminant displacement/compression drag coefficient.
+    pub contaminant: f64,
+}
+
+impl RollingResistance {
+    /// Total rolling-resistance coefficient.
+    pub fn total(&self) -> f64 {
+        self.carcass + self.contaminant
+    }
+}
+
+/// Rolling resistance of one tyre at ground speed `speed_mps` under the
+/// vertical load `load_n`. A load <= 0 (wheel airborne) gives zeros.
+pub fn rolling_resistance(
+    surface: &Surface,
+    tyre: &Tyre,
+    speed_mps: f64,
+    load_n: f64,
+) -> Result<RollingResistance, InvalidParameter> {
+    surface.validate()?;
+    tyre.validate()?;
+    check_dynamic_inputs(speed_mps, load_n)?;
+    if load_n <= 0.0 {
+        return Ok(RollingResistance::default());
+    }
+    let main = Tyre::MAIN_GEAR;
+    let size_ratio = (main.width_m * main.diameter_m) / (tyre.width_m * tyre.diameter_m);
+    let carcass = (CARCASS_K0_PER_CBRT_N + CARCASS_K1_PER_CBRT_N_PER_MPS * speed_mps)
+        * (load_n * size_ratio).cbrt()
+        * (ATMOSPHERIC_PRESSURE_PA / tyre.inflation_pressure_pa);
+
+    // A layer deeper than the tyre radius would submerge the axle: cap it.
+    let depth_m = surface.contaminant_depth_m.min(tyre.radius_m());
+    let contaminant = if depth_m > 0.0 {
+        let dynamic_pressure_pa = 0.5 * surface.contaminant_density_kg_m3 * speed_mps * speed_mps;
+        let wetted_chord_m = 2.0 * (tyre.diameter_m * depth_m).sqrt();
+        let drag_n = dynamic_pressure_pa
+            * tyre.width_m
+            * (DISPLACEMENT_DRAG_COEFFICIENT * depth_m
+                + CONTAMINANT_SKIN_FRICTION_COEFFICIENT * wetted_chord_m);
+        drag_n / load_n
+    } else {
+        0.0
+    };
+    Ok(RollingResistance {
+        carcass,
+        contaminant,
+    })
+}
