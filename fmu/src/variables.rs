@@ -136,22 +136,66 @@ const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
 const G0: f64 = 9.806_65;
 
 pub const UNITS: &[UnitDef] = &[
-    UnitDef { name: "s", base: &[("s", 1)], display: &[] },
-    UnitDef { name: "m", base: &[("m", 1)], display: &[du("ft", 1.0 / 0.3048, 0.0)] },
-    UnitDef { name: "m/s", base: &[("m", 1), ("s", -1)], display: &[du("kt", 3600.0 / 1852.0, 0.0)] },
-    UnitDef { name: "m/s2", base: &[("m", 1), ("s", -2)], display: &[du("g", 1.0 / G0, 0.0)] },
-    UnitDef { name: "rad", base: &[("rad", 1)], display: &[du("deg", DEG_PER_RAD, 0.0)] },
-    UnitDef { name: "rad/s", base: &[("s", -1), ("rad", 1)], display: &[du("deg/s", DEG_PER_RAD, 0.0)] },
-    UnitDef { name: "K", base: &[("K", 1)], display: &[du("degC", 1.0, -273.15)] },
-    UnitDef { name: "N", base: &[("kg", 1), ("m", 1), ("s", -2)], display: &[du("kN", 1.0e-3, 0.0)] },
-    UnitDef { name: "N.m", base: &[("kg", 1), ("m", 2), ("s", -2)], display: &[du("kN.m", 1.0e-3, 0.0)] },
+    UnitDef {
+        name: "s",
+        base: &[("s", 1)],
+        display: &[],
+    },
+    UnitDef {
+        name: "m",
+        base: &[("m", 1)],
+        display: &[du("ft", 1.0 / 0.3048, 0.0)],
+    },
+    UnitDef {
+        name: "m/s",
+        base: &[("m", 1), ("s", -1)],
+        display: &[du("kt", 3600.0 / 1852.0, 0.0)],
+    },
+    UnitDef {
+        name: "m/s2",
+        base: &[("m", 1), ("s", -2)],
+        display: &[du("g", 1.0 / G0, 0.0)],
+    },
+    UnitDef {
+        name: "rad",
+        base: &[("rad", 1)],
+        display: &[du("deg", DEG_PER_RAD, 0.0)],
+    },
+    UnitDef {
+        name: "rad/s",
+        base: &[("s", -1), ("rad", 1)],
+        display: &[du("deg/s", DEG_PER_RAD, 0.0)],
+    },
+    UnitDef {
+        name: "K",
+        base: &[("K", 1)],
+        display: &[du("degC", 1.0, -273.15)],
+    },
+    UnitDef {
+        name: "N",
+        base: &[("kg", 1), ("m", 1), ("s", -2)],
+        display: &[du("kN", 1.0e-3, 0.0)],
+    },
+    UnitDef {
+        name: "N.m",
+        base: &[("kg", 1), ("m", 2), ("s", -2)],
+        display: &[du("kN.m", 1.0e-3, 0.0)],
+    },
     UnitDef {
         name: "Pa",
         base: &[("kg", 1), ("m", -1), ("s", -2)],
         display: &[du("psi", 1.0 / 6_894.757_293_168_361, 0.0)],
     },
-    UnitDef { name: "kg", base: &[("kg", 1)], display: &[] },
-    UnitDef { name: "kg.m2", base: &[("kg", 1), ("m", 2)], display: &[] },
+    UnitDef {
+        name: "kg",
+        base: &[("kg", 1)],
+        display: &[],
+    },
+    UnitDef {
+        name: "kg.m2",
+        base: &[("kg", 1), ("m", 2)],
+        display: &[],
+    },
 ];
 
 const fn real(
@@ -169,10 +213,27 @@ const fn real(
         Causality::Output => (Variability::Discrete, Some(Initial::Calculated), Start::None),
         Causality::Independent => (Variability::Continuous, None, Start::None),
     };
-    Var { name, vr, ty: VarType::Real, causality, variability, initial, unit, display_unit, description, start }
+    Var {
+        name,
+        vr,
+        ty: VarType::Real,
+        causality,
+        variability,
+        initial,
+        unit,
+        display_unit,
+        description,
+        start,
+    }
 }
 
-const fn boolean(vr: u32, name: &'static str, causality: Causality, start: bool, description: &'static str) -> Var {
+const fn boolean(
+    vr: u32,
+    name: &'static str,
+    causality: Causality,
+    start: bool,
+    description: &'static str,
+) -> Var {
     let (variability, initial, start) = match causality {
         Causality::Parameter => (Variability::Fixed, Some(Initial::Exact), Start::Boolean(start)),
         Causality::Output => (Variability::Discrete, Some(Initial::Calculated), Start::None),
@@ -192,7 +253,13 @@ const fn boolean(vr: u32, name: &'static str, causality: Causality, start: bool,
     }
 }
 
-const fn integer(vr: u32, name: &'static str, causality: Causality, start: i32, description: &'static str) -> Var {
+const fn integer(
+    vr: u32,
+    name: &'static str,
+    causality: Causality,
+    start: i32,
+    description: &'static str,
+) -> Var {
     let (variability, initial, start) = match causality {
         Causality::Parameter => (Variability::Fixed, Some(Initial::Exact), Start::Integer(start)),
         Causality::Output => (Variability::Discrete, Some(Initial::Calculated), Start::None),
@@ -497,7 +564,10 @@ const _: () = {
     // Value reference == table position, checked at compile time.
     let mut i = 0;
     while i < VARIABLES.len() {
-        assert!(VARIABLES[i].vr as usize == i, "value reference must equal the table position");
+        assert!(
+            VARIABLES[i].vr as usize == i,
+            "value reference must equal the table position"
+        );
         i += 1;
     }
 };
@@ -505,7 +575,7 @@ const _: () = {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use runway_friction_estimator::Aircraft;
+    use estimator::Aircraft;
 
     #[test]
     fn names_unique_and_described() {
@@ -515,9 +585,16 @@ mod tests {
                 assert_ne!(a.name, b.name);
             }
             if let Some(u) = a.unit {
-                let def = UNITS.iter().find(|d| d.name == u).unwrap_or_else(|| panic!("unit {u} not defined"));
+                let def = UNITS
+                    .iter()
+                    .find(|d| d.name == u)
+                    .unwrap_or_else(|| panic!("unit {u} not defined"));
                 if let Some(d) = a.display_unit {
-                    assert!(def.display.iter().any(|x| x.name == d), "{}: display unit {d}", a.name);
+                    assert!(
+                        def.display.iter().any(|x| x.name == d),
+                        "{}: display unit {d}",
+                        a.name
+                    );
                 }
             } else {
                 assert!(a.display_unit.is_none());
@@ -617,8 +694,14 @@ mod tests {
         ] {
             assert_eq!(by_vr(v).map(|x| x.name), Some(name));
         }
-        assert_eq!(by_name("right_gear_z").map(|v| v.vr), Some(AIRCRAFT_OVERRIDES.end - 1));
-        assert_eq!(by_name("ext_aero_available").map(|v| v.vr), Some(vr::NOSE_NORMAL_LOAD - 1));
+        assert_eq!(
+            by_name("right_gear_z").map(|v| v.vr),
+            Some(AIRCRAFT_OVERRIDES.end - 1)
+        );
+        assert_eq!(
+            by_name("ext_aero_available").map(|v| v.vr),
+            Some(vr::NOSE_NORMAL_LOAD - 1)
+        );
         assert_eq!(by_name("estimate_time").map(|v| v.vr as usize), Some(N_VARS - 1));
     }
 

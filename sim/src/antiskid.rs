@@ -4,10 +4,12 @@
 //! bang-bang law on slip error drives the *rate* of brake pressure through a
 //! hydraulic lag and an integrator. The thesis replaced the bang-bang law by
 //! a proportional gain on the slip error (desired slip 0.25, where Table 2
-//! puts the maximum average braking COF). Acting on the pressure rate makes
-//! the loop converge to the desired slip with no steady-state offset on any
-//! surface, whatever `mu_ref` is; a pure position-proportional law would
-//! settle at a surface-dependent slip below 0.25.
+//! puts the maximum average braking COF). We keep the example's
+//! rate-acting path (pressure level = integral of gain x slip error), which
+//! removes the steady-state offset on every surface whatever `mu_ref` is,
+//! and add a direct proportional path for damping, because beyond the
+//! friction peak the wheel is open-loop unstable; the sum passes through
+//! the 10 ms hydraulic lag.
 //!
 //! Gating (section 3.1.2): the antiskid works only while braking is
 //! commanded and the ground speed exceeds 25 kt; below 25 kt the brake
@@ -30,6 +32,15 @@ pub const LOW_SPEED_BRAKE_FRACTION: f64 = 0.25;
 /// rise times, while keeping the loop well damped at 1 kHz on all three
 /// surfaces (checked by the quarter-car tests). The thesis's value was lost.
 pub const SLIP_ERROR_GAIN_PER_S: f64 = 20.0;
+
+/// Direct proportional gain on slip error, brake-command fraction per unit
+/// slip error. Beyond the friction peak the wheel is open-loop unstable
+/// (d mu / d slip < 0); the direct term adds the damping the rate-acting
+/// loop alone lacks (without it the quarter-car test limit-cycles between
+/// slip 0 and 0.6). 2.0 gives ~50 1/s of closed-loop wheel bandwidth at
+/// 50 m/s with the default brake capacity, far above the ~12 1/s
+/// instability, and stays stable at 1 kHz. Tuned on the quarter-car test.
+pub const SLIP_ERROR_DIRECT_GAIN: f64 = 2.0;
 
 /// Hydraulic line lag, s (MathWorks ABS example value, the thesis's base).
 pub const HYDRAULIC_LAG_S: f64 = 0.01;
@@ -114,8 +125,10 @@ pub struct Antiskid {
     pub gain_per_s: f64,
     /// Desired slip.
     pub desired_slip: f64,
+    /// Direct gain (see [`SLIP_ERROR_DIRECT_GAIN`]).
+    pub direct_gain: f64,
+    integral: f64,
     command: f64,
-    command_rate_per_s: f64,
 }
 
 /// Maximum brake torque of one main wheel, N m. Estimated: enough to lock
@@ -129,8 +142,9 @@ impl Default for Antiskid {
             max_brake_torque_nm: DEFAULT_MAX_BRAKE_TORQUE_NM,
             gain_per_s: SLIP_ERROR_GAIN_PER_S,
             desired_slip: DESIRED_SLIP,
+            direct_gain: SLIP_ERROR_DIRECT_GAIN,
+            integral: 0.0,
             command: 0.0,
-            command_rate_per_s: 0.0,
         }
     }
 }
@@ -172,12 +186,12 @@ impl Antiskid {
         };
         let (command, active) = if pilot <= 0.0 {
             self.command = 0.0;
-            self.command_rate_per_s = 0.0;
+            self.integral = 0.0;
             (0.0, false)
         } else if speed <= ANTISKID_MIN_SPEED_MPS {
             // Keep the loop state consistent with what is applied.
             self.command = LOW_SPEED_BRAKE_FRACTION * pilot;
-            self.command_rate_per_s = 0.0;
+            self.integral = self.command;
             (self.command, false)
         } else {
             let slip = if inputs.wheel_slip.is_finite() {
@@ -185,11 +199,13 @@ impl Antiskid {
             } else {
                 1.0 // unknown slip: release, the safe direction
             };
-            let rate_demand = self.gain_per_s * (self.desired_slip - slip);
+            let error = self.desired_slip - slip;
+            // Pressure level integrates the slip error (anti-windup clamp).
+            self.integral = (self.integral + self.gain_per_s * error * dt).clamp(0.0, pilot);
+            let demand = (self.integral + self.direct_gain * error).clamp(0.0, pilot);
             // First-order hydraulic lag (exact discretisation: stable for any dt).
             let a = 1.0 - (-dt / HYDRAULIC_LAG_S).exp();
-            self.command_rate_per_s += a * (rate_demand - self.command_rate_per_s);
-            self.command = (self.command + self.command_rate_per_s * dt).clamp(0.0, pilot);
+            self.command = (self.command + a * (demand - self.command)).clamp(0.0, pilot);
             (self.command, true)
         };
         AntiskidOutput {
@@ -263,7 +279,7 @@ impl Wheel {
     /// Slip ratio with the thesis's floor: in [`SLIP_FLOOR`, 1] while
     /// moving, 0 once stopped.
     pub fn slip_ratio(&self, ground_speed_mps: f64) -> f64 {
-        if !(ground_speed_mps > STOPPED_SPEED_MPS) {
+        if ground_speed_mps.is_nan() || ground_speed_mps <= STOPPED_SPEED_MPS {
             return 0.0;
         }
         let v_wheel = self.angular_speed_radps * self.radius_m;
@@ -298,15 +314,14 @@ impl Wheel {
         brake_torque_nm: f64,
         mu_of_slip: F,
     ) {
-        if !(dt_s > 0.0) || !dt_s.is_finite() || !ground_speed_mps.is_finite() {
+        if !dt_s.is_finite() || dt_s <= 0.0 || !ground_speed_mps.is_finite() {
             return;
         }
         let v = ground_speed_mps.max(0.0);
         let fz = if load_n.is_finite() { load_n.max(0.0) } else { 0.0 };
         // |d(domega/dt)/domega| <= k mu' Fz R^2 / (I V); keep h * that <= 0.5.
         const MAX_SLOPE: f64 = 15.0;
-        let stiffness = MAX_SLOPE * fz * self.radius_m * self.radius_m
-            / (self.inertia_kg_m2 * v.max(0.5));
+        let stiffness = MAX_SLOPE * fz * self.radius_m * self.radius_m / (self.inertia_kg_m2 * v.max(0.5));
         let n = ((dt_s * stiffness / 0.5).ceil() as usize).clamp(1, 1000);
         let h = dt_s / n as f64;
         let omega_max = v * (1.0 - SLIP_FLOOR) / self.radius_m;
@@ -315,7 +330,11 @@ impl Wheel {
             let loads = WheelLoads {
                 ground_speed_mps: v,
                 load_n: fz,
-                friction_coefficient: if v > STOPPED_SPEED_MPS { mu_of_slip(slip) } else { 0.0 },
+                friction_coefficient: if v > STOPPED_SPEED_MPS {
+                    mu_of_slip(slip)
+                } else {
+                    0.0
+                },
                 rolling_coefficient,
                 brake_torque_nm,
             };

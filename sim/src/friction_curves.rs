@@ -139,8 +139,7 @@ pub fn braking_summary() -> Vec<BrakingSummaryRow> {
                 mu_max = mu_max.max(mx);
                 mu_min = mu_min.min(mn);
             }
-            let (slip_at_max_mean, max_mean_mu) =
-                max_mean_with(&THESIS_SLIP_CURVE, surface, 0.0, 1.0);
+            let (slip_at_max_mean, max_mean_mu) = max_mean_with(&THESIS_SLIP_CURVE, surface, 0.0, 1.0);
             BrakingSummaryRow {
                 surface: surface.name.clone(),
                 mu_max,
@@ -189,7 +188,13 @@ pub fn calibration_errors(curve: &SlipCurve, t: &CalibrationTargets) -> [f64; 14
 }
 
 fn cost(x: &[f64; 5], t: &CalibrationTargets) -> f64 {
-    if x.iter().any(|v| !v.is_finite()) || x[0] <= 0.0 || x[1] <= 0.0 || x[2] < 0.0 || x[3] <= 0.0 || x[4] <= 0.2 {
+    if x.iter().any(|v| !v.is_finite())
+        || x[0] <= 0.0
+        || x[1] <= 0.0
+        || x[2] < 0.0
+        || x[3] <= 0.0
+        || x[4] <= 0.2
+    {
         return 1e9;
     }
     let e = calibration_errors(&to_curve(x), t);

@@ -222,7 +222,12 @@ impl LandingConfig {
         };
         pos("step_rate_hz", self.step_rate_hz)?;
         pos("initial_cg_height_m", self.initial_cg_height_m)?;
-        pos("initial_ground_speed_mps", self.initial_ground_speed_mps)?;
+        if !(self.initial_ground_speed_mps.is_finite() && self.initial_ground_speed_mps >= 0.0) {
+            return Err((
+                "initial_ground_speed_mps",
+                format!("{} must be zero or positive", self.initial_ground_speed_mps),
+            ));
+        }
         pos("stop_speed_mps", self.stop_speed_mps)?;
         pos("spoiler_deploy_s", self.spoiler_deploy_s)?;
         pos("max_time_s", self.max_time_s)?;
@@ -239,11 +244,13 @@ impl LandingConfig {
         for (n, v) in [
             ("initial_alpha_rad", self.initial_alpha_rad),
             ("initial_pitch_rad", self.initial_pitch_rad),
-            ("flap_rad", self.flap_rad),
         ] {
             if !(v.is_finite() && v.abs() < 0.5) {
                 return Err((n, format!("{v} must be finite and below 0.5 rad")));
             }
+        }
+        if !(self.flap_rad.is_finite() && (0.0..1.2).contains(&self.flap_rad)) {
+            return Err(("flap_rad", format!("{} must be in [0, 1.2) rad", self.flap_rad)));
         }
         if !(self.antiskid_min_speed_mps.is_finite() && self.antiskid_min_speed_mps >= 0.0) {
             return Err(("antiskid_min_speed_mps", format!("{}", self.antiskid_min_speed_mps)));

@@ -28,7 +28,7 @@ use serde::{Deserialize, Serialize};
 pub const KT_TO_MPS: f64 = 1852.0 / 3600.0;
 
 /// Named crosswind profile.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum CrosswindProfile {
     #[default]

@@ -6,29 +6,37 @@
 //! Without a camera the 3D view frames the whole 3 km runway and the aircraft is a speck, so we:
 //! 1. build the layout with the builder and capture its messages in an in-memory stream;
 //! 2. find the 3D view's blueprint entity (`view/<uuid>`) in those messages;
-//! 3. log an `EyeControls3D` (tracking `world/aircraft`) into the *same* blueprint store
+//! 3. log an `EyeControls3D` (camera behind-left-above the CG, in the view's origin frame,
+//!    which is `world/aircraft`, so it rides with the aircraft) into the *same* blueprint store
 //!    (same store id) at `view/<uuid>/EyeControls3D`, which is where the viewer (and the Python
 //!    SDK) keep view properties;
 //! 4. send all of it, followed by the activation command, into the real recording.
 
+use rerun::blueprint::components::PanelState;
 use rerun::blueprint::{
-    Blueprint, BlueprintActivation, BlueprintPanel, Horizontal, PanelState, SelectionPanel,
-    Spatial3DView, Tabs, TextDocumentView, TimePanel, TimeSeriesView, Vertical,
+    Blueprint, BlueprintActivation, BlueprintPanel, Horizontal, SelectionPanel, Spatial3DView, Tabs,
+    TextDocumentView, TimePanel, TimeSeriesView, Vertical,
 };
 use rerun::external::re_log_types::BlueprintActivationCommand;
 use rerun::external::re_sdk_types::blueprint::archetypes::{EyeControls3D, ViewBlueprint};
 use rerun::external::re_sdk_types::blueprint::components::{Eye3DKind, ViewClass};
 use rerun::log::{Chunk, LogMsg};
-use rerun::{RecordingStream, RecordingStreamBuilder, StoreKind};
+use rerun::{ApplicationId, RecordingStream, RecordingStreamBuilder, StoreKind};
 
 use crate::SIM_TIME;
 
-/// Camera of the 3D view: behind, left of and above the aircraft (runway frame, z down),
-/// following it along the runway.
-const EYE_OFFSET_M: [f32; 3] = [-55.0, -40.0, -22.0];
+/// Camera of the 3D view in body axes (x fwd, y right, z down; the view's origin is
+/// `world/aircraft`): behind, left of and above the CG, so it follows the aircraft.
+/// (With origin `world`, a fixed camera position plus `tracking_entity = world/aircraft` still
+/// left the camera at that fixed runway-frame point in a 0.36.3 headless screenshot.)
+const EYE_OFFSET_M: [f32; 3] = [-50.0, -32.0, -16.0];
 
 fn layout() -> Blueprint {
-    let scene = Spatial3DView::new("Aircraft on runway").with_origin("world");
+    // Origin at the aircraft: the camera below is in body axes and so follows the aircraft,
+    // while the contents still include the whole world (runway).
+    let scene = Spatial3DView::new("Aircraft on runway")
+        .with_origin("world/aircraft")
+        .with_contents(["/world/**"]);
     let mu = TimeSeriesView::new("Friction coefficient mu [-]").with_origin("friction");
     let loads = TimeSeriesView::new("Normal load per gear [N]").with_origin("gear/normal_load");
     let slip = TimeSeriesView::new("Main-wheel slip ratio [-]").with_origin("gear/slip");
@@ -56,9 +64,9 @@ fn layout() -> Blueprint {
 }
 
 /// Build the blueprint and send it (activated, and as the default) into `rec`.
-pub(crate) fn send(rec: &RecordingStream, app_id: &str) -> Result<(), String> {
+pub(crate) fn send(rec: &RecordingStream, app_id: &ApplicationId) -> Result<(), String> {
     // 1. Capture what the builder would send.
-    let (tmp, storage) = RecordingStreamBuilder::new(app_id)
+    let (tmp, storage) = RecordingStreamBuilder::new(app_id.clone())
         .memory()
         .map_err(|e| e.to_string())?;
     layout()
@@ -102,7 +110,7 @@ pub(crate) fn send(rec: &RecordingStream, app_id: &str) -> Result<(), String> {
     let view_path = view_path.ok_or("blueprint has no 3D view")?;
 
     // 3. The camera, in the same blueprint store.
-    let (bp, bp_storage) = RecordingStreamBuilder::new(app_id)
+    let (bp, bp_storage) = RecordingStreamBuilder::new(app_id.clone())
         .recording_id(activation.blueprint_id.recording_id().clone())
         .blueprint()
         .memory()
@@ -114,8 +122,7 @@ pub(crate) fn send(rec: &RecordingStream, app_id: &str) -> Result<(), String> {
             .with_kind(Eye3DKind::Orbital)
             .with_position(EYE_OFFSET_M)
             .with_look_target([0.0, 0.0, 0.0])
-            .with_eye_up([0.0, 0.0, -1.0])
-            .with_tracking_entity("world/aircraft"),
+            .with_eye_up([0.0, 0.0, -1.0]),
     )
     .map_err(|e| e.to_string())?;
     let extra = bp_storage.take();

@@ -8,7 +8,7 @@
 //! [`entity_paths`] decode a file again, so tests can check what was written.
 //!
 //! Conventions (see `docs/recording.md` for the full entity tree):
-//! * SI units everywhere (m, s, N, m/s, rad-free quaternions); every field name carries its
+//! * SI units everywhere (m, s, N, m/s; attitude as a unit quaternion); every field name carries its
 //!   unit and, where it matters, its frame.
 //! * Runway frame: origin at the threshold on the centre line, x along the centre line in the
 //!   landing direction, y to the right, z down (right-handed, logged as `ViewCoordinates::FRD`).
@@ -128,6 +128,9 @@ pub struct FdrFrame<'a> {
 }
 
 /// Everything that can go wrong writing or reading a recording. Every variant names the file.
+///
+/// Rerun's error types are large, so they are boxed to keep `Result<(), ViewerError>` small on
+/// the per-step logging path.
 #[derive(Debug, thiserror::Error)]
 pub enum ViewerError {
     /// The recording stream or its file could not be created.
@@ -135,7 +138,14 @@ pub enum ViewerError {
     Create {
         path: PathBuf,
         #[source]
-        source: rerun::RecordingStreamError,
+        source: Box<rerun::RecordingStreamError>,
+    },
+    /// The application id is not acceptable to Rerun.
+    #[error("invalid application id {app_id:?} for recording {path}: {message}")]
+    AppId {
+        path: PathBuf,
+        app_id: String,
+        message: String,
     },
     /// Logging a piece of data failed (e.g. serialization).
     #[error("cannot log {entity} to recording {path}: {source}")]
@@ -143,14 +153,14 @@ pub enum ViewerError {
         path: PathBuf,
         entity: String,
         #[source]
-        source: rerun::RecordingStreamError,
+        source: Box<rerun::RecordingStreamError>,
     },
     /// Flushing the stream to the file failed.
     #[error("cannot flush recording {path}: {source}")]
     Flush {
         path: PathBuf,
         #[source]
-        source: rerun::sink::SinkFlushError,
+        source: Box<rerun::sink::SinkFlushError>,
     },
     /// The blueprint could not be built.
     #[error("cannot build the blueprint for recording {path}: {message}")]
@@ -167,14 +177,14 @@ pub enum ViewerError {
     Decode {
         path: PathBuf,
         #[source]
-        source: re_log_encoding::DecodeError,
+        source: Box<re_log_encoding::DecodeError>,
     },
     /// A decoded message could not be turned into a chunk.
     #[error("cannot decode a chunk of recording {path}: {source}")]
     Chunk {
         path: PathBuf,
         #[source]
-        source: rerun::log::ChunkError,
+        source: Box<rerun::log::ChunkError>,
     },
     /// An FDR parameter name that cannot be an entity-path part.
     #[error("invalid FDR parameter name {name:?} for recording {path}")]

@@ -25,11 +25,16 @@ fn recording_chunks(path: &Path) -> Result<Vec<Chunk>, ViewerError> {
     let file = File::open(path).map_err(|source| ViewerError::Open { path: pb(), source })?;
     let mut chunks = Vec::new();
     for msg in DecoderApp::decode_lazy(BufReader::new(file)) {
-        let msg = msg.map_err(|source| ViewerError::Decode { path: pb(), source })?;
+        let msg = msg.map_err(|source| ViewerError::Decode {
+            path: pb(),
+            source: Box::new(source),
+        })?;
         if let LogMsg::ArrowMsg(store_id, arrow) = &msg {
             if store_id.kind() == StoreKind::Recording {
-                let chunk = Chunk::from_arrow_msg(arrow)
-                    .map_err(|source| ViewerError::Chunk { path: pb(), source })?;
+                let chunk = Chunk::from_arrow_msg(arrow).map_err(|source| ViewerError::Chunk {
+                    path: pb(),
+                    source: Box::new(source),
+                })?;
                 chunks.push(chunk);
             }
         }
@@ -53,17 +58,13 @@ pub fn entity_paths(path: impl AsRef<Path>) -> Result<Vec<String>, ViewerError> 
 /// Times are the stored integer nanoseconds / 1e9 (see [`crate::sim_time_nanos`]); values are
 /// exactly the `f64`s that were logged. Static rows (none are written for scalars) are skipped.
 /// An entity that does not exist gives an empty vector.
-pub fn read_scalar_series(
-    path: impl AsRef<Path>,
-    entity_path: &str,
-) -> Result<Vec<(f64, f64)>, ViewerError> {
+pub fn read_scalar_series(path: impl AsRef<Path>, entity_path: &str) -> Result<Vec<(f64, f64)>, ViewerError> {
     let wanted = entity_path.trim_start_matches('/');
     let component = Scalars::descriptor_scalars().component;
     let timeline = rerun::TimelineName::from(SIM_TIME);
     let mut rows = Vec::new();
     for chunk in recording_chunks(path.as_ref())? {
-        if chunk.is_static() || chunk.entity_path().to_string().trim_start_matches('/') != wanted
-        {
+        if chunk.is_static() || chunk.entity_path().to_string().trim_start_matches('/') != wanted {
             continue;
         }
         let indices = chunk.iter_component_indices(timeline, component);
@@ -75,8 +76,5 @@ pub fn read_scalar_series(
         }
     }
     rows.sort_by_key(|&(t, row_id, _)| (t, row_id));
-    Ok(rows
-        .into_iter()
-        .map(|(t, _, v)| (t as f64 / 1e9, v))
-        .collect())
+    Ok(rows.into_iter().map(|(t, _, v)| (t as f64 / 1e9, v)).collect())
 }

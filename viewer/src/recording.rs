@@ -4,29 +4,28 @@ use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
 use rerun::{
-    Arrows3D, AsComponents, Boxes3D, Color, FillMode, LineStrips3D, Mesh3D, Points3D,
-    RecordingStream, RecordingStreamBuilder, Scalars, SeriesLines, TextDocument, TimeCell,
-    Transform3D, ViewCoordinates,
+    Arrows3D, AsComponents, Boxes3D, Color, FillMode, LineStrips3D, Mesh3D, Points3D, RecordingStream,
+    RecordingStreamBuilder, Scalars, SeriesLines, TextDocument, TimeCell, Transform3D, ViewCoordinates,
 };
 
 use crate::{
-    AircraftShape, EstimateFrame, FdrFrame, RunwayInfo, TruthFrame, ViewerError,
-    FORCE_ARROW_M_PER_N, GEAR_NAMES, MAIN_GEAR_NAMES, SIM_TIME,
+    AircraftShape, EstimateFrame, FdrFrame, RunwayInfo, TruthFrame, ViewerError, FORCE_ARROW_M_PER_N,
+    GEAR_NAMES, MAIN_GEAR_NAMES, SIM_TIME,
 };
 
 /// Colours: truth is the blue family, estimates the orange family, FDR inputs green.
 pub(crate) mod colors {
-    use rerun::Color;
+    use rerun::{Color, Rgba32};
 
-    pub const TRUTH: Color = Color::from_rgb(31, 119, 180);
-    pub const TRUTH_LIGHT: Color = Color::from_rgb(107, 174, 214);
-    pub const TRUTH_DARK: Color = Color::from_rgb(8, 48, 107);
-    pub const ESTIMATE: Color = Color::from_rgb(255, 127, 14);
-    pub const ESTIMATE_LIGHT: Color = Color::from_rgb(253, 174, 107);
-    pub const ESTIMATE_DARK: Color = Color::from_rgb(166, 54, 3);
+    pub const TRUTH: Color = Color(Rgba32::from_rgb(31, 119, 180));
+    pub const TRUTH_LIGHT: Color = Color(Rgba32::from_rgb(107, 174, 214));
+    pub const TRUTH_DARK: Color = Color(Rgba32::from_rgb(8, 48, 107));
+    pub const ESTIMATE: Color = Color(Rgba32::from_rgb(255, 127, 14));
+    pub const ESTIMATE_LIGHT: Color = Color(Rgba32::from_rgb(253, 174, 107));
+    pub const ESTIMATE_DARK: Color = Color(Rgba32::from_rgb(166, 54, 3));
     /// Pilot input (brake command): neutral grey, it is neither truth nor estimate.
-    pub const COMMAND: Color = Color::from_rgb(110, 110, 110);
-    pub const FDR: Color = Color::from_rgb(44, 160, 44);
+    pub const COMMAND: Color = Color(Rgba32::from_rgb(110, 110, 110));
+    pub const FDR: Color = Color(Rgba32::from_rgb(44, 160, 44));
 
     /// Per-gear truth shades (nose, left, right).
     pub const TRUTH_GEAR: [Color; 3] = [TRUTH_DARK, TRUTH, TRUTH_LIGHT];
@@ -35,10 +34,10 @@ pub(crate) mod colors {
     /// Per-main-gear truth shades (left, right).
     pub const TRUTH_MAIN: [Color; 2] = [TRUTH, TRUTH_LIGHT];
 
-    pub const RUNWAY: Color = Color::from_rgb(70, 70, 75);
-    pub const MARKING: Color = Color::from_rgb(235, 235, 235);
-    pub const AIRFRAME: Color = Color::from_rgb(200, 205, 215);
-    pub const GEAR_LEG: Color = Color::from_rgb(40, 40, 40);
+    pub const RUNWAY: Color = Color(Rgba32::from_rgb(70, 70, 75));
+    pub const MARKING: Color = Color(Rgba32::from_rgb(235, 235, 235));
+    pub const AIRFRAME: Color = Color(Rgba32::from_rgb(200, 205, 215));
+    pub const GEAR_LEG: Color = Color(Rgba32::from_rgb(40, 40, 40));
 }
 
 // Entity paths of the time series (one Scalars each).
@@ -100,23 +99,29 @@ impl LandingRecording {
         shape: &AircraftShape,
     ) -> Result<Self, ViewerError> {
         let path = path.as_ref().to_path_buf();
-        let rec = RecordingStreamBuilder::new(app_id)
+        let app = rerun::ApplicationId::try_new(app_id).map_err(|e| ViewerError::AppId {
+            path: path.clone(),
+            app_id: app_id.to_owned(),
+            message: e.to_string(),
+        })?;
+        let rec = RecordingStreamBuilder::new(app.clone())
             .save(&path)
             .map_err(|source| ViewerError::Create {
                 path: path.clone(),
-                source,
+                source: Box::new(source),
             })?;
+        // Only `sim_time`: no wall-clock `log_time` timeline, so a run's data does not depend
+        // on when or how fast it was simulated.
+        rec.set_log_time_enabled(false);
         let this = Self {
             rec: Some(rec),
             path,
             shape: *shape,
             fdr_seen: HashSet::new(),
         };
-        crate::blueprint::send(this.stream(), app_id).map_err(|message| {
-            ViewerError::Blueprint {
-                path: this.path.clone(),
-                message,
-            }
+        crate::blueprint::send(this.stream(), &app).map_err(|message| ViewerError::Blueprint {
+            path: this.path.clone(),
+            message,
         })?;
         this.log_static_scene(runway)?;
         this.log_series_styles()?;
@@ -172,10 +177,7 @@ impl LandingRecording {
             self.scalar(&slip_path(gear), truth.slip_ratio[i])?;
             self.scalar(&wheel_speed_path(gear), truth.wheel_speed_mps[i])?;
             self.scalar(&brake_path(gear, "commanded"), truth.brake_command[i])?;
-            self.scalar(
-                &brake_path(gear, "after_antiskid"),
-                truth.brake_after_antiskid[i],
-            )?;
+            self.scalar(&brake_path(gear, "after_antiskid"), truth.brake_after_antiskid[i])?;
         }
         Ok(())
     }
@@ -239,7 +241,7 @@ impl LandingRecording {
         drop(rec);
         flushed.map_err(|source| ViewerError::Flush {
             path: self.path.clone(),
-            source,
+            source: Box::new(source),
         })
     }
 
@@ -258,7 +260,7 @@ impl LandingRecording {
             .map_err(|source| ViewerError::Log {
                 path: self.path.clone(),
                 entity: entity.to_owned(),
-                source,
+                source: Box::new(source),
             })
     }
 
@@ -268,7 +270,7 @@ impl LandingRecording {
             .map_err(|source| ViewerError::Log {
                 path: self.path.clone(),
                 entity: entity.to_owned(),
-                source,
+                source: Box::new(source),
             })
     }
 
@@ -306,11 +308,7 @@ impl LandingRecording {
             )?;
         }
         for (i, gear) in MAIN_GEAR_NAMES.iter().enumerate() {
-            self.series_style(
-                &slip_path(gear),
-                &format!("{gear} slip ratio [-]"),
-                TRUTH_MAIN[i],
-            )?;
+            self.series_style(&slip_path(gear), &format!("{gear} slip ratio [-]"), TRUTH_MAIN[i])?;
             self.series_style(
                 &brake_path(gear, "commanded"),
                 &format!("{gear} brake commanded (pilot) [0..1]"),
@@ -334,6 +332,8 @@ impl LandingRecording {
     fn log_static_scene(&self, runway: &RunwayInfo) -> Result<(), ViewerError> {
         // Runway frame is x forward (landing direction), y right, z down.
         self.log_static("world", &ViewCoordinates::FRD())?;
+        // Body axes are FRD too; the 3D view's origin is the aircraft (see blueprint.rs).
+        self.log_static("world/aircraft", &ViewCoordinates::FRD())?;
 
         let len = runway.length_m as f32;
         let hw = (runway.width_m / 2.0) as f32;
@@ -344,7 +344,7 @@ impl LandingRecording {
             &Mesh3D::new([[0.0, -hw, 0.0], [len, -hw, 0.0], [len, hw, 0.0], [0.0, hw, 0.0]])
                 .with_triangle_indices([[0, 2, 1], [0, 3, 2]])
                 .with_vertex_normals([[0.0, 0.0, -1.0]; 4])
-                .with_albedo_factor(colors::RUNWAY),
+                .with_albedo_factor(colors::RUNWAY.0),
         )?;
 
         // Markings slightly above the surface (z < 0) so they are not z-fighting with it.
@@ -401,9 +401,9 @@ impl LandingRecording {
         let chord = (0.12 * b).max(0.5);
         // Body axes: x forward, y right, z down; boxes centred relative to the CG.
         let centers = [
-            [0.0, 0.0, 0.0],                 // fuselage
-            [0.0, 0.0, 0.2 * d],             // wing (low wing)
-            [-0.42 * l, 0.0, -0.1 * d],      // horizontal tail
+            [0.0, 0.0, 0.0],                             // fuselage
+            [0.0, 0.0, 0.2 * d],                         // wing (low wing)
+            [-0.42 * l, 0.0, -0.1 * d],                  // horizontal tail
             [-0.42 * l, 0.0, -0.5 * d - 0.15 * b / 2.0], // fin
         ];
         let half_sizes = [

@@ -53,5 +53,8 @@ fn blueprint_is_in_the_file_and_activated() {
         "{blueprint_entities:?}"
     );
     assert!(blueprint_entities.iter().any(|e| e.contains("viewport")));
-    assert!(blueprint_entities.iter().any(|e| e.contains("time_panel")), "{blueprint_entities:?}");
+    assert!(
+        blueprint_entities.iter().any(|e| e.contains("time_panel")),
+        "{blueprint_entities:?}"
+    );
 }

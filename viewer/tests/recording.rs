@@ -143,6 +143,13 @@ fn expected_entities() -> Vec<String> {
     let mut e: Vec<String> = [
         "world",
         "world/runway",
+        "world/runway/markings",
+        "world/runway/label",
+        "runway_info",
+        "world/aircraft/shape",
+        "world/aircraft/gear/nose",
+        "world/aircraft/gear/left",
+        "world/aircraft/gear/right",
         "world/aircraft",
         "world/aircraft/gear/nose/force",
         "world/aircraft/gear/left/force",
@@ -178,8 +185,8 @@ fn expected_entities() -> Vec<String> {
 #[test]
 fn full_landing_round_trips_bit_for_bit() {
     let path = tmp_path("full.rrd");
-    let mut rec = LandingRecording::create(&path, "runway_friction_test", &runway(), &shape())
-        .expect("create");
+    let mut rec =
+        LandingRecording::create(&path, "runway_friction_test", &runway(), &shape()).expect("create");
     log_steps(&mut rec, STEPS).unwrap();
     rec.finish().expect("finish");
 
@@ -201,9 +208,21 @@ fn full_landing_round_trips_bit_for_bit() {
 
     assert_series(&path, "friction/mu_true", &series(&|t| t.mu_true));
     assert_series(&path, "friction/mu_lateral_true", &series(&|t| t.mu_true_lateral));
-    assert_series(&path, "/friction/mu_estimated", &est_series(&|e| e.mu_longitudinal));
-    assert_series(&path, "friction/mu_lateral_estimated", &est_series(&|e| e.mu_lateral));
-    assert_series(&path, "friction/mu_braking_estimated", &est_series(&|e| e.mu_braking));
+    assert_series(
+        &path,
+        "/friction/mu_estimated",
+        &est_series(&|e| e.mu_longitudinal),
+    );
+    assert_series(
+        &path,
+        "friction/mu_lateral_estimated",
+        &est_series(&|e| e.mu_lateral),
+    );
+    assert_series(
+        &path,
+        "friction/mu_braking_estimated",
+        &est_series(&|e| e.mu_braking),
+    );
     for (i, g) in ["nose", "left", "right"].iter().enumerate() {
         assert_series(
             &path,
@@ -218,8 +237,16 @@ fn full_landing_round_trips_bit_for_bit() {
     }
     for (i, g) in ["left", "right"].iter().enumerate() {
         assert_series(&path, &format!("gear/slip/{g}"), &series(&|t| t.slip_ratio[i]));
-        assert_series(&path, &format!("speed/wheel/{g}"), &series(&|t| t.wheel_speed_mps[i]));
-        assert_series(&path, &format!("brakes/{g}/commanded"), &series(&|t| t.brake_command[i]));
+        assert_series(
+            &path,
+            &format!("speed/wheel/{g}"),
+            &series(&|t| t.wheel_speed_mps[i]),
+        );
+        assert_series(
+            &path,
+            &format!("brakes/{g}/commanded"),
+            &series(&|t| t.brake_command[i]),
+        );
         assert_series(
             &path,
             &format!("brakes/{g}/after_antiskid"),
@@ -235,10 +262,7 @@ fn full_landing_round_trips_bit_for_bit() {
         .iter()
         .enumerate()
     {
-        let expected: Vec<(f64, f64)> = fdr_k
-            .iter()
-            .map(|&k| (fdr_time(k), fdr_values(k)[p].1))
-            .collect();
+        let expected: Vec<(f64, f64)> = fdr_k.iter().map(|&k| (fdr_time(k), fdr_values(k)[p].1)).collect();
         assert_series(&path, &format!("fdr/{name}"), &expected);
     }
 
@@ -252,8 +276,7 @@ fn full_landing_round_trips_bit_for_bit() {
 fn dropped_without_finish_is_complete() {
     let path = tmp_path("dropped.rrd");
     {
-        let mut rec = LandingRecording::create(&path, "runway_friction_test", &runway(), &shape())
-            .unwrap();
+        let mut rec = LandingRecording::create(&path, "runway_friction_test", &runway(), &shape()).unwrap();
         log_steps(&mut rec, 50).unwrap();
         // no finish(): Drop must flush and close
     }
@@ -267,8 +290,7 @@ fn dropped_during_panic_is_complete() {
     let path = tmp_path("panicked.rrd");
     let p = path.clone();
     let result = std::panic::catch_unwind(move || {
-        let mut rec =
-            LandingRecording::create(&p, "runway_friction_test", &runway(), &shape()).unwrap();
+        let mut rec = LandingRecording::create(&p, "runway_friction_test", &runway(), &shape()).unwrap();
         log_steps(&mut rec, 40).unwrap();
         panic!("simulated failure mid-landing");
     });
@@ -301,8 +323,7 @@ fn errors_name_the_file() {
 #[test]
 fn bad_fdr_name_is_rejected() {
     let path = tmp_path("bad-fdr.rrd");
-    let mut rec =
-        LandingRecording::create(&path, "runway_friction_test", &runway(), &shape()).unwrap();
+    let mut rec = LandingRecording::create(&path, "runway_friction_test", &runway(), &shape()).unwrap();
     let err = rec
         .log_fdr(&FdrFrame {
             time_s: 0.0,

@@ -178,14 +178,7 @@ pub fn braking_coefficient(
     load_n: f64,
     tyre: &Tyre,
 ) -> Result<BrakingFriction, InvalidParameter> {
-    braking_coefficient_with(
-        &THESIS_SLIP_CURVE,
-        surface,
-        slip_ratio,
-        speed_mps,
-        load_n,
-        tyre,
-    )
+    braking_coefficient_with(&THESIS_SLIP_CURVE, surface, slip_ratio, speed_mps, load_n, tyre)
 }
 
 /// [`braking_coefficient`] with an explicit slip curve (for calibration and

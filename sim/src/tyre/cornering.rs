@@ -101,8 +101,7 @@ pub fn combined_coefficients(
         });
     }
     let equivalent_slip = (r * REFERENCE_PEAK_SLIP).min(1.0);
-    let BrakingFriction { mu, .. } =
-        braking_coefficient(surface, equivalent_slip, speed_mps, load_n, tyre)?;
+    let BrakingFriction { mu, .. } = braking_coefficient(surface, equivalent_slip, speed_mps, load_n, tyre)?;
     Ok(CombinedFriction {
         longitudinal: mu * rx / r,
         lateral: mu * ry / r,

@@ -46,11 +46,7 @@ pub struct InvalidParameter {
 
 impl InvalidParameter {
     pub(crate) fn new(field: &'static str, value: f64, reason: &'static str) -> Self {
-        Self {
-            field,
-            value,
-            reason,
-        }
+        Self { field, value, reason }
     }
 }
 

@@ -97,8 +97,5 @@ pub fn rolling_resistance(
     } else {
         0.0
     };
-    Ok(RollingResistance {
-        carcass,
-        contaminant,
-    })
+    Ok(RollingResistance { carcass, contaminant })
 }

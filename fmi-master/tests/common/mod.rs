@@ -1,0 +1,69 @@
+//! Shared by the integration tests and the benchmark: where the packaged
+//! FMUs are, and the inputs of a steady decelerating ground roll.
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+
+use runway_friction_fmi_master::{CoSimFmu, FmiVersion};
+
+pub const G0: f64 = 9.806_65;
+/// Deceleration of the ground roll (specific force x = -DECEL).
+pub const DECEL: f64 = 3.0;
+pub const V0: f64 = 40.0;
+
+/// `RUNWAY_FRICTION_FMU_DIR`, else `<workspace>/target/fmu`.
+pub fn fmu_dir() -> PathBuf {
+    match std::env::var_os("RUNWAY_FRICTION_FMU_DIR") {
+        Some(d) => PathBuf::from(d),
+        None => PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("..")
+            .join("target")
+            .join("fmu"),
+    }
+}
+
+/// The packaged FMU of `version`; panics (fails the test, never skips) with
+/// instructions when it has not been built.
+pub fn fmu_path(version: FmiVersion) -> PathBuf {
+    let file = match version {
+        FmiVersion::Fmi2 => "RunwayFriction.fmu",
+        FmiVersion::Fmi3 => "RunwayFriction-fmi3.fmu",
+    };
+    let p = fmu_dir().join(file);
+    assert!(
+        p.is_file(),
+        "packaged FMU {} not found: run `cargo xtask fmu` first \
+         (or point RUNWAY_FRICTION_FMU_DIR at the directory holding {file})",
+        p.display()
+    );
+    p
+}
+
+pub fn load(version: FmiVersion) -> CoSimFmu {
+    let p = fmu_path(version);
+    CoSimFmu::load(&p, version, "test").unwrap_or_else(|e| panic!("loading {}: {e}", p.display()))
+}
+
+/// Real inputs of the steady ground roll at time `t` (name, value): zero
+/// airspeed and thrust, wings level, fx = -3 m/s2, fz = -1 g, ground speed
+/// falling at the same 3 m/s2.
+pub fn ground_roll_reals(t: f64) -> Vec<(&'static str, f64)> {
+    vec![
+        ("specific_force_x", -DECEL),
+        ("specific_force_y", 0.0),
+        ("specific_force_z", -G0),
+        ("roll", 0.0),
+        ("pitch", 0.0),
+        ("heading", 0.0),
+        ("alpha", 0.0),
+        ("beta", 0.0),
+        ("true_airspeed", 0.0),
+        ("ground_speed", V0 - DECEL * t),
+        ("thrust_1", 0.0),
+        ("thrust_2", 0.0),
+        ("mass", 6400.0),
+    ]
+}
+
+/// Boolean inputs of the ground roll.
+pub const GROUND_ROLL_BOOLS: &[(&str, bool)] = &[("on_ground", true), ("on_ground_known", true)];

@@ -1,0 +1,440 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="RunwayFriction" guid="{b4df724d-6164-63c9-02a5-1549c6b9f83e}" description="Tyre-runway friction coefficient of a landing aircraft from flight-data-recorder parameters (force and moment equilibrium of the ground roll). One communication step is one FDR frame." generationTool="runway-friction-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="RunwayFriction" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="ft" factor="3.280839895013123"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="kt" factor="1.9438444924406046"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+      <DisplayUnit name="g" factor="0.10197162129779283"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+      <DisplayUnit name="degC" factor="1.0" offset="-273.15"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="psi" factor="0.00014503773773020924"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: illegal calls, bad parameters, step-size violations"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusFatal" description="Internal failures; the instance is unusable"/>
+    <Category name="logAll" description="Debug messages (with debug logging on)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stepSize="0.125"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="aircraft_file" valueReference="1" description="Aircraft file (TOML); a relative path is resolved against the FMU&apos;s resources folder, an absolute path is used as is, empty selects the built-in default aircraft" causality="parameter" variability="fixed" initial="exact">
+      <String start="bizjet.toml"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="fdr_interval" valueReference="2" description="FDR frame interval; every doStep must have exactly this communication step size" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.125" unit="s"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="filter_window" valueReference="3" description="Filter window length in FDR frames (odd, 3 to 65); estimates lag the input by (filter_window - 1)/2 frames" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="9"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="smooth_measurements" valueReference="4" description="Smooth every measured signal over the filter window (true) or only delay it (false)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="runway_heading" valueReference="5" description="True heading of the runway centre line in the landing direction" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="runway_gradient" valueReference="6" description="Runway gradient along the landing direction, positive uphill (below 0.2 rad)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="use_external_aero" valueReference="7" description="Use the ext_aero_* inputs instead of the built-in aerodynamic model" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="min_total_load_fraction" valueReference="8" description="Minimum total normal load, as a fraction of the weight, for a valid estimate" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="min_gear_load_fraction" valueReference="9" description="Minimum normal load on each gear, as a fraction of the weight, for a valid estimate" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.02"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="min_ground_speed" valueReference="10" description="Minimum ground speed for a valid estimate" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0" unit="m/s" displayUnit="kt"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="aircraft_mass" valueReference="11" description="Default mass (overrides mass.mass_kg of the aircraft file when different from its start value); used when the mass input is 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="6400.0" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="aircraft_cg_x" valueReference="12" description="CG x from the geometry reference point, body axes (overrides mass.cg_m[0] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="aircraft_cg_y" valueReference="13" description="CG y from the geometry reference point, body axes (overrides mass.cg_m[1] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="aircraft_cg_z" valueReference="14" description="CG z from the geometry reference point, body axes (overrides mass.cg_m[2] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="aircraft_ixx" valueReference="15" description="Roll inertia about the CG (overrides mass.ixx_kg_m2 when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="32300.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="aircraft_iyy" valueReference="16" description="Pitch inertia about the CG (overrides mass.iyy_kg_m2 when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="43500.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="aircraft_izz" valueReference="17" description="Yaw inertia about the CG (overrides mass.izz_kg_m2 when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="71400.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="aircraft_ixz" valueReference="18" description="Product of inertia Ixz (overrides mass.ixz_kg_m2 when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1500.0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="nose_gear_x" valueReference="19" description="Nose tyre contact point x, body axes from the reference point (overrides gear.nose.contact_m[0] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="nose_gear_y" valueReference="20" description="Nose tyre contact point y (overrides gear.nose.contact_m[1] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="nose_gear_z" valueReference="21" description="Nose tyre contact point z (overrides gear.nose.contact_m[2] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.85" unit="m"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="left_gear_x" valueReference="22" description="Left main tyre contact point x (overrides gear.left.contact_m[0] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.5" unit="m"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="left_gear_y" valueReference="23" description="Left main tyre contact point y (overrides gear.left.contact_m[1] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-1.65" unit="m"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="left_gear_z" valueReference="24" description="Left main tyre contact point z (overrides gear.left.contact_m[2] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.85" unit="m"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="right_gear_x" valueReference="25" description="Right main tyre contact point x (overrides gear.right.contact_m[0] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.5" unit="m"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="right_gear_y" valueReference="26" description="Right main tyre contact point y (overrides gear.right.contact_m[1] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.65" unit="m"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="right_gear_z" valueReference="27" description="Right main tyre contact point z (overrides gear.right.contact_m[2] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.85" unit="m"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="specific_force_x" valueReference="28" description="Accelerometer specific force along body x (longitudinal acceleration; 0 at rest)" causality="input" variability="discrete">
+      <Real start="0.0" unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="specific_force_y" valueReference="29" description="Accelerometer specific force along body y (lateral acceleration)" causality="input" variability="discrete">
+      <Real start="0.0" unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="specific_force_z" valueReference="30" description="Accelerometer specific force along body z (body z is down: -1 g at rest on level ground)" causality="input" variability="discrete">
+      <Real start="-9.80665" unit="m/s2" displayUnit="g"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="roll" valueReference="31" description="Roll angle" causality="input" variability="discrete">
+      <Real start="0.0" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="pitch" valueReference="32" description="Pitch angle" causality="input" variability="discrete">
+      <Real start="0.0" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="heading" valueReference="33" description="True heading (yaw angle)" causality="input" variability="discrete">
+      <Real start="0.0" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="body_rate_p" valueReference="34" description="Body roll rate (used when body_rates_available)" causality="input" variability="discrete">
+      <Real start="0.0" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="body_rate_q" valueReference="35" description="Body pitch rate (used when body_rates_available)" causality="input" variability="discrete">
+      <Real start="0.0" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="body_rate_r" valueReference="36" description="Body yaw rate (used when body_rates_available)" causality="input" variability="discrete">
+      <Real start="0.0" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="body_rates_available" valueReference="37" description="True when the recorder supplies body rates; otherwise they are derived from the Euler angles" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="alpha" valueReference="38" description="Angle of attack" causality="input" variability="discrete">
+      <Real start="0.0" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="beta" valueReference="39" description="Angle of sideslip" causality="input" variability="discrete">
+      <Real start="0.0" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="true_airspeed" valueReference="40" description="True airspeed" causality="input" variability="discrete">
+      <Real start="0.0" unit="m/s" displayUnit="kt"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="ground_speed" valueReference="41" description="Ground speed" causality="input" variability="discrete">
+      <Real start="0.0" unit="m/s" displayUnit="kt"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="pressure_altitude" valueReference="42" description="Pressure altitude" causality="input" variability="discrete">
+      <Real start="0.0" unit="m" displayUnit="ft"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="outside_air_temperature" valueReference="43" description="Outside (static) air temperature" causality="input" variability="discrete">
+      <Real start="288.15" unit="K" displayUnit="degC"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="thrust_1" valueReference="44" description="Net thrust of engine 1 along its thrust line, negative in reverse" causality="input" variability="discrete">
+      <Real start="0.0" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="thrust_2" valueReference="45" description="Net thrust of engine 2 along its thrust line, negative in reverse" causality="input" variability="discrete">
+      <Real start="0.0" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="thrust_3" valueReference="46" description="Net thrust of engine 3 (ignored when the aircraft has fewer engines)" causality="input" variability="discrete">
+      <Real start="0.0" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="thrust_4" valueReference="47" description="Net thrust of engine 4 (ignored when the aircraft has fewer engines)" causality="input" variability="discrete">
+      <Real start="0.0" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="mass" valueReference="48" description="Gross mass from the FDR; 0 means not recorded and selects aircraft_mass" causality="input" variability="discrete">
+      <Real start="0.0" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="flap" valueReference="49" description="Flap deflection" causality="input" variability="discrete">
+      <Real start="0.0" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="spoiler" valueReference="50" description="Spoiler deployment, 0 stowed to 1 fully deployed" causality="input" variability="discrete">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="brake_pressure_left" valueReference="51" description="Left brake pressure (reported only; used when brake_pressure_available)" causality="input" variability="discrete">
+      <Real start="0.0" unit="Pa" displayUnit="psi"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="brake_pressure_right" valueReference="52" description="Right brake pressure (reported only; used when brake_pressure_available)" causality="input" variability="discrete">
+      <Real start="0.0" unit="Pa" displayUnit="psi"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="brake_pressure_available" valueReference="53" description="True when the recorder supplies brake pressures" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="on_ground" valueReference="54" description="Air/ground discrete: true on ground (used when on_ground_known)" causality="input" variability="discrete">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="on_ground_known" valueReference="55" description="True when the air/ground discrete is recorded" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="height_above_runway" valueReference="56" description="Height of the aerodynamic reference above the runway for ground effect (used when height_above_runway_available)" causality="input" variability="discrete">
+      <Real start="0.0" unit="m" displayUnit="ft"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="height_above_runway_available" valueReference="57" description="True when height_above_runway is measured; otherwise the aircraft file&apos;s on-ground value is used" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="ext_aero_force_x" valueReference="58" description="External aerodynamic force about the CG, body x (used with use_external_aero)" causality="input" variability="discrete">
+      <Real start="0.0" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="ext_aero_force_y" valueReference="59" description="External aerodynamic force, body y (used with use_external_aero)" causality="input" variability="discrete">
+      <Real start="0.0" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="ext_aero_force_z" valueReference="60" description="External aerodynamic force, body z (used with use_external_aero)" causality="input" variability="discrete">
+      <Real start="0.0" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="ext_aero_moment_x" valueReference="61" description="External aerodynamic moment about the CG, body x (used with use_external_aero)" causality="input" variability="discrete">
+      <Real start="0.0" unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="ext_aero_moment_y" valueReference="62" description="External aerodynamic moment about the CG, body y (used with use_external_aero)" causality="input" variability="discrete">
+      <Real start="0.0" unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="ext_aero_moment_z" valueReference="63" description="External aerodynamic moment about the CG, body z (used with use_external_aero)" causality="input" variability="discrete">
+      <Real start="0.0" unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="ext_aero_available" valueReference="64" description="True when the ext_aero_* inputs hold a value this frame (with use_external_aero)" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="nose_normal_load" valueReference="65" description="Nose gear normal load (runway normal)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="nose_longitudinal_friction" valueReference="66" description="Nose gear longitudinal friction, positive retarding" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="nose_lateral_friction" valueReference="67" description="Nose gear lateral friction, positive to the right" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="left_normal_load" valueReference="68" description="Left main gear normal load" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="left_longitudinal_friction" valueReference="69" description="Left main gear longitudinal friction, positive retarding" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="left_lateral_friction" valueReference="70" description="Left main gear lateral friction, positive to the right" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="right_normal_load" valueReference="71" description="Right main gear normal load" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="right_longitudinal_friction" valueReference="72" description="Right main gear longitudinal friction, positive retarding" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="right_lateral_friction" valueReference="73" description="Right main gear lateral friction, positive to the right" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="total_normal_load" valueReference="74" description="Total normal load on all gears" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="longitudinal_friction" valueReference="75" description="Total longitudinal friction, positive retarding" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="lateral_friction" valueReference="76" description="Total lateral friction, positive to the right" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="mu_longitudinal" valueReference="77" description="Longitudinal friction over total normal load (0 when not valid)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="mu_lateral" valueReference="78" description="Lateral friction over total normal load (0 when not valid)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="mu_braking" valueReference="79" description="Main-gear braking coefficient: longitudinal friction less nose rolling resistance over main-gear load (0 when not valid)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="mu_sigma" valueReference="80" description="One-sigma uncertainty of mu_longitudinal (0 when not valid)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="valid" valueReference="81" description="True when the estimate is valid (status = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="status" valueReference="82" description="Reasons the estimate is not valid, as bits: 1 warming up, 2 input invalid, 4 airborne, 8 low total load, 16 gear unloaded, 32 low speed, 64 no external aero" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="estimate_time" valueReference="83" description="Time of the FDR frame the outputs describe: the newest input&apos;s communication point less the filter delay" causality="output" variability="discrete" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

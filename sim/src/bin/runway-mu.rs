@@ -1,0 +1,214 @@
+//! `runway-mu`: simulate a landing, record its FDR, estimate runway friction.
+
+use clap::{Parser, Subcommand};
+use runway_friction_sim::csv::{write_fdr_csv, write_landing_csv};
+use runway_friction_sim::friction_curves::friction_curves;
+use runway_friction_sim::tyre::Surface;
+use runway_friction_sim::{run_landing, CrosswindProfile, FdrConfig, RunOptions, Scenario};
+use estimator::Aircraft;
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "runway-mu",
+    version,
+    about = "Tyre-runway friction from flight-data-recorder data: simulated landings and the estimator",
+    long_about = "Simulates the thesis's landing (Curry 2013) with a six-degree-of-freedom truth model, \
+records it with a 14 CFR 121 Appendix M flight-data recorder, runs the friction estimator on the \
+recorder frames and reports the true and estimated aircraft-level friction coefficients. \
+All outputs are SI; column names carry their units."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Simulate one landing, record it, estimate friction, write the results.
+    Land(LandArgs),
+    /// Print the tyre model's braking-COF summary per surface and slip
+    /// (the thesis's Figures 7-12 test).
+    FrictionCurves {
+        /// Print JSON: a list of {"surface","slip","mean_mu","max_mu","min_mu"}.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+#[derive(clap::Args, Debug)]
+struct LandArgs {
+    /// Runway surface: dry, wet or snow-ice (a scenario file's surface overrides the default dry;
+    /// this flag overrides the file).
+    #[arg(long)]
+    surface: Option<String>,
+    /// Crosswind profile (from the right): none, steady (10 kt), gusting (10 kt + up to 5 kt gusts),
+    /// ramp (0 to 15 kt over the first 15 s).
+    #[arg(long)]
+    crosswind: Option<String>,
+    /// Add seeded white noise to every recorded FDR parameter (sigmas in docs/simulator.md).
+    #[arg(long)]
+    noise: bool,
+    /// High-rate recorder: sample every parameter and emit frames at HZ (hertz). Default: the
+    /// Appendix M parameter intervals with 8 Hz frames.
+    #[arg(long, value_name = "HZ")]
+    fdr_rate: Option<f64>,
+    /// Exact recorder: no quantisation to the FDR resolutions (noise-free algorithm checks).
+    #[arg(long)]
+    exact: bool,
+    /// Record the radio height of the aerodynamic reference point (for ground effect); by default
+    /// the estimator uses the aircraft file's on-ground wing height.
+    #[arg(long)]
+    record_height: bool,
+    /// Seed (integer) of the FDR noise and the crosswind gusts.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Integration rate of the simulator, hertz.
+    #[arg(long, value_name = "HZ")]
+    step_rate: Option<f64>,
+    /// Write truth + FDR + estimate time histories to this CSV file (one row per simulator step,
+    /// see --csv-every).
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Write one CSV row every N simulator steps.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    csv_every: usize,
+    /// Write the recorder frames alone (recorded units) to this CSV file.
+    #[arg(long, value_name = "FILE")]
+    fdr_csv: Option<PathBuf>,
+    /// Write the summary JSON to this file (it is always printed on stdout).
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+    /// Aircraft TOML file (default: the shipped light twin-jet, aircraft/bizjet.toml).
+    #[arg(long, value_name = "FILE")]
+    aircraft: Option<PathBuf>,
+    /// Scenario TOML file: [runway] length_m, width_m, heading_deg, gradient_percent, elevation_m,
+    /// surface (name or table) and optional [landing] overrides.
+    #[arg(long, value_name = "FILE")]
+    scenario: Option<PathBuf>,
+    /// No progress lines on stderr.
+    #[arg(long)]
+    quiet: bool,
+}
+
+fn land(a: LandArgs) -> Result<(), String> {
+    let aircraft = match &a.aircraft {
+        Some(p) => Aircraft::from_file(p).map_err(|e| e.to_string())?,
+        None => Aircraft::default_bizjet(),
+    };
+    let flag_surface = match &a.surface {
+        Some(name) => Some(Surface::builtin(name).map_err(|e| format!("--surface: {e}"))?),
+        None => None,
+    };
+    let mut scenario = match &a.scenario {
+        Some(p) => Scenario::from_file(p, None).map_err(|e| e.to_string())?,
+        None => Scenario::thesis(Surface::dry()),
+    };
+    if let Some(s) = flag_surface {
+        scenario.runway.surface = s;
+    }
+    if let Some(c) = &a.crosswind {
+        scenario.landing.crosswind = CrosswindProfile::from_name(c).ok_or_else(|| {
+            format!(
+                "--crosswind: unknown profile {c:?}; known: {}",
+                CrosswindProfile::NAMES.join(", ")
+            )
+        })?;
+    }
+    if let Some(r) = a.step_rate {
+        if !(r.is_finite() && (50.0..=20_000.0).contains(&r)) {
+            return Err(format!("--step-rate {r}: must be between 50 and 20000 Hz"));
+        }
+        scenario.landing.step_rate_hz = r;
+    }
+    let mut fdr = match a.fdr_rate {
+        Some(hz) => {
+            if !(hz.is_finite() && hz > 0.0 && hz <= scenario.landing.step_rate_hz) {
+                return Err(format!(
+                    "--fdr-rate {hz}: must be positive and at most the step rate ({} Hz)",
+                    scenario.landing.step_rate_hz
+                ));
+            }
+            FdrConfig::high_rate(hz)
+        }
+        None => FdrConfig::appendix_m(),
+    };
+    fdr.noise = a.noise;
+    fdr.quantise = !a.exact;
+    fdr.seed = a.seed;
+    fdr.record_aero_height = a.record_height;
+    let keep_truth = a.csv.is_some();
+    let options = RunOptions {
+        fdr,
+        seed: a.seed,
+        keep_truth,
+        ..RunOptions::default()
+    };
+    let quiet = a.quiet;
+    let result = run_landing(&aircraft, &scenario, &options, |t| {
+        if !quiet {
+            eprintln!(
+                "runway-mu: t = {:5.1} s, ground speed {:5.1} kt, x = {:6.1} m, mu_true {:.3}",
+                t.time_s,
+                t.ground_speed_mps / runway_friction_sim::wind::KT_TO_MPS,
+                t.position_runway_m.x(),
+                t.mu_true
+            );
+        }
+    })
+    .map_err(|e| e.to_string())?;
+    let write_file = |path: &PathBuf, f: &dyn Fn(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>| {
+        let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let mut w = std::io::BufWriter::new(file);
+        f(&mut w)
+            .and_then(|_| w.flush())
+            .map_err(|e| format!("{}: {e}", path.display()))
+    };
+    if let Some(p) = &a.csv {
+        write_file(p, &|w| {
+            write_landing_csv(w, &result.truth, &result.frames, &result.estimates, a.csv_every)
+        })?;
+    }
+    if let Some(p) = &a.fdr_csv {
+        write_file(p, &|w| write_fdr_csv(w, &result.frames))?;
+    }
+    let json = serde_json::to_string_pretty(&result.summary).map_err(|e| e.to_string())?;
+    if let Some(p) = &a.json {
+        write_file(p, &|w| writeln!(w, "{json}"))?;
+    }
+    println!("{json}");
+    Ok(())
+}
+
+fn curves(json: bool) -> Result<(), String> {
+    let rows = friction_curves();
+    if json {
+        println!("{}", serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?);
+    } else {
+        println!("{:<10} {:>5} {:>9} {:>9} {:>9}", "surface", "slip", "mean_mu", "max_mu", "min_mu");
+        for r in &rows {
+            println!(
+                "{:<10} {:>5.2} {:>9.5} {:>9.5} {:>9.5}",
+                r.surface, r.slip, r.mean_mu, r.max_mu, r.min_mu
+            );
+        }
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let r = match cli.command {
+        Command::Land(a) => land(a),
+        Command::FrictionCurves { json } => curves(json),
+    };
+    match r {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("runway-mu: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

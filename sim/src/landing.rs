@@ -1,0 +1,230 @@
+//! One landing end to end: simulate the truth, record the FDR, run the
+//! estimator on the frames (in-process), and summarise.
+//!
+//! The two averages are the thesis's (section 4.1.1): over the ground roll,
+//! from touchdown (main-gear weight on wheels) to the stop, and during full
+//! braking, from the brake command to the antiskid's hand-over to 25 %
+//! braking at 25 kt. Estimates are matched to those phases by their own time
+//! stamp (the sample they describe, i.e. after the estimator's delay), and
+//! only valid estimates are averaged.
+
+use crate::dynamics::{Simulator, TruthSample};
+use crate::fdr::{FdrConfig, FdrFrame, FdrRecorder};
+use crate::rcam::{braking_action, BrakingAction};
+use crate::scenario::{Scenario, SimError};
+use estimator::{Aircraft, Estimate, Estimator, EstimatorConfig};
+use serde::Serialize;
+
+/// Options of a landing run beyond the scenario.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    pub fdr: FdrConfig,
+    /// Seed of the wind gusts (the FDR noise has its own in `fdr.seed`).
+    pub seed: u64,
+    /// Keep every truth sample (needed for the CSV); otherwise only summaries.
+    pub keep_truth: bool,
+    /// Estimator settings; `sample_interval_s` and `runway` are overwritten
+    /// from the recorder and the scenario.
+    pub estimator: EstimatorConfig,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self {
+            fdr: FdrConfig::appendix_m(),
+            seed: 0,
+            keep_truth: true,
+            estimator: EstimatorConfig::default(),
+        }
+    }
+}
+
+/// Averages and distances of one landing (SI).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    pub surface: String,
+    pub crosswind: String,
+    pub seed: u64,
+    pub fdr_rate_hz: f64,
+    pub fdr_noise: bool,
+    pub fdr_quantised: bool,
+    pub step_rate_hz: f64,
+    pub touchdown_time_s: f64,
+    pub stop_time_s: f64,
+    /// Distance along the runway from touchdown to the stop.
+    pub stopping_distance_m: f64,
+    /// Stop position from the threshold.
+    pub stop_position_m: f64,
+    pub runway_length_m: f64,
+    pub overrun: bool,
+    pub max_lateral_deviation_m: f64,
+    pub ground_roll_time_s: f64,
+    pub full_braking_start_s: f64,
+    pub full_braking_end_s: f64,
+    pub mu_true_mean_ground_roll: f64,
+    pub mu_true_mean_full_braking: f64,
+    pub mu_est_mean_ground_roll: f64,
+    pub mu_est_mean_full_braking: f64,
+    /// (est - true) / true of the full-braking average.
+    pub mu_est_error_full_braking: f64,
+    pub mu_braking_est_mean_full_braking: f64,
+    pub mu_lateral_true_mean_ground_roll: f64,
+    pub mu_lateral_est_mean_ground_roll: f64,
+    pub valid_estimates: usize,
+    pub fdr_frames: usize,
+    pub braking_action: Option<BrakingAction>,
+    /// Simulated seconds per wall-clock second of the simulation itself.
+    pub realtime_factor: f64,
+}
+
+/// Everything a landing produces.
+#[derive(Clone, Debug)]
+pub struct LandingResult {
+    pub truth: Vec<TruthSample>,
+    pub frames: Vec<FdrFrame>,
+    pub estimates: Vec<Estimate>,
+    pub summary: Summary,
+}
+
+fn mean(it: impl Iterator<Item = f64>) -> f64 {
+    let (s, n) = it.fold((0.0, 0usize), |(s, n), v| (s + v, n + 1));
+    if n == 0 {
+        f64::NAN
+    } else {
+        s / n as f64
+    }
+}
+
+/// Running accumulators for the truth phases (so the truth need not be kept).
+#[derive(Default)]
+struct Phase {
+    sum: f64,
+    n: usize,
+}
+impl Phase {
+    fn add(&mut self, v: f64) {
+        self.sum += v;
+        self.n += 1;
+    }
+    fn mean(&self) -> f64 {
+        if self.n == 0 {
+            f64::NAN
+        } else {
+            self.sum / self.n as f64
+        }
+    }
+}
+
+/// Simulate, record, estimate. `progress` is called about once per simulated
+/// second with the truth.
+pub fn run_landing(
+    aircraft: &Aircraft,
+    scenario: &Scenario,
+    options: &RunOptions,
+    mut progress: impl FnMut(&TruthSample),
+) -> Result<LandingResult, SimError> {
+    let mut sim = Simulator::new(aircraft.clone(), scenario.clone(), options.seed).map_err(SimError::Invalid)?;
+    let mut fdr = FdrRecorder::new(options.fdr.clone(), aircraft).map_err(SimError::Invalid)?;
+    let est_cfg = EstimatorConfig {
+        sample_interval_s: fdr.frame_interval_s(),
+        runway: scenario.runway.orientation,
+        ..options.estimator.clone()
+    };
+    let mut est = Estimator::new(aircraft.clone(), est_cfg)?;
+
+    let mut truth = Vec::new();
+    let mut frames = Vec::new();
+    let mut estimates = Vec::new();
+    let (mut roll, mut braking, mut lat) = (Phase::default(), Phase::default(), Phase::default());
+    let (mut fb_start, mut fb_end) = (f64::NAN, f64::NAN);
+    let mut x_td = f64::NAN;
+    let mut max_lat: f64 = 0.0;
+    let steps_per_s = (1.0 / sim.step_s()).round() as u64;
+    let wall = std::time::Instant::now();
+    let mut k: u64 = 0;
+    let mut handle = |t: &TruthSample, sim: &Simulator| -> Result<(), SimError> {
+        if let Some(td) = sim.touchdown_time_s() {
+            if x_td.is_nan() {
+                x_td = t.position_runway_m.x();
+            }
+            if t.time_s >= td {
+                roll.add(t.mu_true);
+                lat.add(t.mu_lateral_true);
+                max_lat = max_lat.max(t.position_runway_m.y().abs());
+            }
+        }
+        if t.full_braking {
+            braking.add(t.mu_true);
+            if fb_start.is_nan() {
+                fb_start = t.time_s;
+            }
+            fb_end = t.time_s;
+        }
+        if let Some(f) = fdr.push(t) {
+            estimates.push(est.step(&f.sample));
+            frames.push(f);
+        }
+        if options.keep_truth {
+            truth.push(*t);
+        }
+        Ok(())
+    };
+    let t0 = *sim.truth();
+    handle(&t0, &sim)?;
+    while !sim.finished() {
+        let t = *sim.step();
+        handle(&t, &sim)?;
+        k += 1;
+        if k % steps_per_s == 0 {
+            progress(&t);
+        }
+    }
+    let elapsed = wall.elapsed().as_secs_f64();
+    let last = *sim.truth();
+    let td = sim.touchdown_time_s().unwrap_or(f64::NAN);
+    let t_stop = last.time_s;
+
+    let in_phase = |e: &&Estimate, a: f64, b: f64| e.valid && e.time_s >= a - 1e-9 && e.time_s <= b + 1e-9;
+    let est_roll = mean(estimates.iter().filter(|e| in_phase(e, td, t_stop)).map(|e| e.mu_longitudinal));
+    let est_brk = mean(estimates.iter().filter(|e| in_phase(e, fb_start, fb_end)).map(|e| e.mu_longitudinal));
+    let est_brk_b = mean(estimates.iter().filter(|e| in_phase(e, fb_start, fb_end)).map(|e| e.mu_braking));
+    let est_lat = mean(estimates.iter().filter(|e| in_phase(e, td, t_stop)).map(|e| e.mu_lateral));
+    let friction_limited = braking.n > 0;
+    let summary = Summary {
+        surface: scenario.runway.surface.name.clone(),
+        crosswind: scenario.landing.crosswind.name().to_string(),
+        seed: options.seed,
+        fdr_rate_hz: options.fdr.frame_rate_hz,
+        fdr_noise: options.fdr.noise,
+        fdr_quantised: options.fdr.quantise,
+        step_rate_hz: scenario.landing.step_rate_hz,
+        touchdown_time_s: td,
+        stop_time_s: t_stop,
+        stopping_distance_m: last.position_runway_m.x() - x_td,
+        stop_position_m: last.position_runway_m.x(),
+        runway_length_m: scenario.runway.length_m,
+        overrun: last.position_runway_m.x() > scenario.runway.length_m,
+        max_lateral_deviation_m: max_lat,
+        ground_roll_time_s: t_stop - td,
+        full_braking_start_s: fb_start,
+        full_braking_end_s: fb_end,
+        mu_true_mean_ground_roll: roll.mean(),
+        mu_true_mean_full_braking: braking.mean(),
+        mu_est_mean_ground_roll: est_roll,
+        mu_est_mean_full_braking: est_brk,
+        mu_est_error_full_braking: (est_brk - braking.mean()) / braking.mean(),
+        mu_braking_est_mean_full_braking: est_brk_b,
+        mu_lateral_true_mean_ground_roll: lat.mean(),
+        mu_lateral_est_mean_ground_roll: est_lat,
+        valid_estimates: estimates.iter().filter(|e| e.valid).count(),
+        fdr_frames: frames.len(),
+        braking_action: braking_action(est_brk_b, friction_limited),
+        realtime_factor: t_stop / elapsed.max(1e-9),
+    };
+    Ok(LandingResult {
+        truth,
+        frames,
+        estimates,
+        summary,
+    })
+}
