@@ -134,7 +134,7 @@
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="nose_gear_x" valueReference="19" description="Nose tyre contact point x, body axes from the reference point (overrides gear.nose.contact_m[0] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5.0" unit="m"/>
+      <Real start="5.95" unit="m"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="nose_gear_y" valueReference="20" description="Nose tyre contact point y (overrides gear.nose.contact_m[1] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
@@ -142,11 +142,11 @@
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="nose_gear_z" valueReference="21" description="Nose tyre contact point z (overrides gear.nose.contact_m[2] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.85" unit="m"/>
+      <Real start="1.5" unit="m"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="left_gear_x" valueReference="22" description="Left main tyre contact point x (overrides gear.left.contact_m[0] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-0.5" unit="m"/>
+      <Real start="-0.55" unit="m"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="left_gear_y" valueReference="23" description="Left main tyre contact point y (overrides gear.left.contact_m[1] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
@@ -154,11 +154,11 @@
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="left_gear_z" valueReference="24" description="Left main tyre contact point z (overrides gear.left.contact_m[2] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.85" unit="m"/>
+      <Real start="1.5" unit="m"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="right_gear_x" valueReference="25" description="Right main tyre contact point x (overrides gear.right.contact_m[0] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-0.5" unit="m"/>
+      <Real start="-0.55" unit="m"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="right_gear_y" valueReference="26" description="Right main tyre contact point y (overrides gear.right.contact_m[1] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
@@ -166,7 +166,7 @@
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="right_gear_z" valueReference="27" description="Right main tyre contact point z (overrides gear.right.contact_m[2] when different from its start value)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.85" unit="m"/>
+      <Real start="1.5" unit="m"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="specific_force_x" valueReference="28" description="Accelerometer specific force along body x (longitudinal acceleration; 0 at rest)" causality="input" variability="discrete">

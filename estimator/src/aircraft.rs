@@ -58,10 +58,6 @@ pub struct Geometry {
     /// Aerodynamic reference point (quarter chord of the MAC), relative to the
     /// geometry reference point, body axes.
     pub aero_reference_point_m: [f64; 3],
-    /// Height of the wing's aerodynamic reference above the runway with the
-    /// aircraft at rest on its gear: the ground-effect height used by the
-    /// estimator when no height is measured.
-    pub wing_height_on_ground_m: f64,
     /// Fuselage length, for drawing only.
     pub fuselage_length_m: f64,
 }
@@ -318,6 +314,18 @@ impl Aircraft {
         )
     }
 
+    /// Height of the aerodynamic reference point above a level runway with
+    /// the aircraft at rest on its gear (struts at static deflection): the
+    /// ground-effect height the estimator uses when no height is recorded.
+    /// Derived from the geometry rather than given, so the two cannot disagree.
+    pub fn aero_height_on_ground_m(&self) -> f64 {
+        let loads = self.static_gear_loads_n(self.mass.mass_kg);
+        let contacts = self.gear_contacts_from_cg();
+        let total: f64 = loads.iter().sum();
+        let z_contact: f64 = contacts.iter().zip(loads).map(|(c, n)| c.z() * n).sum::<f64>() / total;
+        z_contact - self.aero_reference_from_cg().z()
+    }
+
     /// Static gear loads on level ground (N): nose, left, right; from the CG
     /// position alone, which is what the at-rest check holds the sim to.
     pub fn static_gear_loads_n(&self, mass_kg: f64) -> [f64; 3] {
@@ -409,9 +417,17 @@ impl Aircraft {
         positive!(g.wing_area_m2, "geometry.wing_area_m2");
         positive!(g.wing_span_m, "geometry.wing_span_m");
         positive!(g.mean_chord_m, "geometry.mean_chord_m");
-        positive!(g.wing_height_on_ground_m, "geometry.wing_height_on_ground_m");
         positive!(g.fuselage_length_m, "geometry.fuselage_length_m");
         finite3!(g.aero_reference_point_m, "geometry.aero_reference_point_m");
+        if self.relative_to_cg(g.aero_reference_point_m).z()
+            >= self.relative_to_cg(self.gear.left.contact_m).z()
+        {
+            return bad(
+                "geometry.aero_reference_point_m".to_string(),
+                format!("{:?}", g.aero_reference_point_m),
+                "the aerodynamic reference point must be above the tyre contact points",
+            );
+        }
 
         for (leg, name) in [
             (&self.gear.nose, "nose"),

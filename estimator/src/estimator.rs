@@ -69,6 +69,10 @@ pub enum ConfigError {
     Aircraft(#[from] crate::aircraft::AircraftError),
 }
 
+/// Allowed deviation of a frame spacing from the configured interval, as a
+/// fraction of it (recorder clocks jitter; a missed frame is a 100 % jump).
+const TIME_TOLERANCE: f64 = 0.01;
+
 // Channel layout of the per-signal windows.
 const FX: usize = 0;
 const ROLL: usize = 3;
@@ -111,6 +115,8 @@ pub struct Estimator {
     scratch: Vec<f64>,
     /// Raw Euler angles of the last good sample and the unwrap offsets.
     last_raw_euler: Option<[f64; 3]>,
+    /// Ground-effect height when none is recorded (from the aircraft geometry).
+    aero_height_on_ground_m: f64,
     euler_offset: [f64; 3],
 }
 
@@ -159,6 +165,7 @@ impl Estimator {
             value: "contact points".into(),
             reason: "gear geometry makes the equilibrium singular",
         })?;
+        let aero_height_on_ground_m = aircraft.aero_height_on_ground_m();
         Ok(Self {
             aircraft,
             config,
@@ -169,6 +176,7 @@ impl Estimator {
             has_last_good: false,
             scratch: vec![0.0; NCH],
             last_raw_euler: None,
+            aero_height_on_ground_m,
             euler_offset: [0.0; 3],
         })
     }
@@ -185,6 +193,30 @@ impl Estimator {
     }
     pub fn delay_samples(&self) -> usize {
         self.sg.delay_samples()
+    }
+
+    /// Check the invariants the constructor establishes, for an estimator
+    /// restored from bytes (deserialisation bypasses [`Estimator::new`]):
+    /// rebuilds the derived parts from the aircraft and settings and compares.
+    pub fn check_restored(&self) -> Result<(), ConfigError> {
+        let fresh = Estimator::new(self.aircraft.clone(), self.config.clone())?;
+        let n = fresh.sg.len();
+        let consistent = self.sg == fresh.sg
+            && self.equilibrium == fresh.equilibrium
+            && self.aero_height_on_ground_m.to_bits() == fresh.aero_height_on_ground_m.to_bits()
+            && self.windows.len() == NCH
+            && self.windows.iter().all(|w| w.is_consistent_with(n))
+            && self.last_good.len() == NCH
+            && self.scratch.len() == NCH;
+        if consistent {
+            Ok(())
+        } else {
+            Err(ConfigError::Invalid {
+                field: "state",
+                value: "restored estimator".into(),
+                reason: "its internal state does not match its aircraft and settings",
+            })
+        }
     }
 
     /// Back to the freshly constructed state.
@@ -240,12 +272,10 @@ impl Estimator {
         let raw = [e.roll_rad, e.pitch_rad, e.yaw_rad];
         if let Some(last) = self.last_raw_euler {
             for i in [0, 2] {
+                // Remove whole turns between consecutive samples, however
+                // many (recorders wrap at 0/360 or at +-180 deg).
                 let d = raw[i] - last[i];
-                if d > PI {
-                    self.euler_offset[i] -= TAU;
-                } else if d < -PI {
-                    self.euler_offset[i] += TAU;
-                }
+                self.euler_offset[i] -= TAU * (d / TAU).round();
             }
         }
         self.last_raw_euler = Some(raw);
@@ -268,13 +298,16 @@ impl Estimator {
         c[GS] = s.ground_speed_mps;
         c[PALT] = s.pressure_altitude_m;
         c[OAT] = s.outside_air_temperature_k;
+        let n_eng = self.aircraft.engines.len();
         c[THRUST..THRUST + MAX_ENGINES].copy_from_slice(&s.net_thrust_n);
+        // Absent engines carry no thrust, whatever placeholder the recorder wrote.
+        c[THRUST + n_eng..THRUST + MAX_ENGINES]
+            .iter_mut()
+            .for_each(|t| *t = 0.0);
         c[MASS] = s.mass_kg;
         c[FLAP] = s.flap_rad;
         c[SPOILER] = s.spoiler_fraction;
-        c[HEIGHT] = s
-            .height_above_runway_m
-            .unwrap_or(self.aircraft.geometry.wing_height_on_ground_m);
+        c[HEIGHT] = s.height_above_runway_m.unwrap_or(self.aero_height_on_ground_m);
         let ext = s.external_aero.unwrap_or_default();
         c[EXT_F..EXT_F + 3].copy_from_slice(&ext.force_body_n.to_array());
         c[EXT_M..EXT_M + 3].copy_from_slice(&ext.moment_body_n_m.to_array());
@@ -312,13 +345,25 @@ impl Estimator {
                 self.scratch[TIME] = s.time_s;
             }
         }
+        // The window's weights assume frames exactly `sample_interval_s`
+        // apart: on a gap, a repeat or a step back in time the window
+        // restarts rather than differentiate across the break.
+        let mut restarted = 0;
+        if self.windows[TIME].filled() > 0 {
+            let dt = self.scratch[TIME] - self.windows[TIME].newest();
+            let nominal = self.config.sample_interval_s;
+            if (dt - nominal).abs() > TIME_TOLERANCE * nominal {
+                self.windows.iter_mut().for_each(Window::clear);
+                restarted = status::TIME_DISCONTINUITY;
+            }
+        }
         for (w, v) in self.windows.iter_mut().zip(self.scratch.iter()) {
             w.push(*v);
         }
         if !self.windows[TIME].is_full() {
             return Estimate {
-                time_s: s.time_s,
-                status: status::WARMING_UP,
+                time_s: self.scratch[TIME] - self.sg.delay_s(),
+                status: status::WARMING_UP | restarted,
                 ..Estimate::default()
             };
         }
@@ -487,6 +532,8 @@ impl Estimator {
         let weight = mass_kg * crate::G0_MPS2;
         if !sample_ok {
             status_bits |= status::INPUT_INVALID;
+        } else if !self.window_all(SAMPLE_OK, 1.0) {
+            status_bits |= status::HELD_IN_WINDOW;
         }
         if self.centre(ON_GROUND) == 0.0 {
             status_bits |= status::AIRBORNE;
@@ -558,8 +605,10 @@ impl Estimator {
 
 /// Offline, zero-phase estimate of a whole recording: the same symmetric
 /// window, centred on every sample, with the record's ends extended by
-/// holding the first and last samples, so every input time gets an estimate
-/// and no output lags its input.
+/// holding the first and last usable samples, so every input gets an
+/// estimate (`out[j]` describes `samples[j]`) and none lags its input.
+/// Inputs the filter could not centre on (unusable ones, or around a time
+/// discontinuity) get an invalid placeholder with their time.
 pub fn estimate_offline(
     aircraft: Aircraft,
     config: EstimatorConfig,
@@ -568,32 +617,41 @@ pub fn estimate_offline(
     let mut est = Estimator::new(aircraft, config)?;
     let h = est.delay_samples();
     let dt = est.config.sample_interval_s;
-    let mut out = Vec::with_capacity(samples.len());
-    let (Some(first), Some(last)) = (samples.first(), samples.last()) else {
+    let mut out: Vec<Estimate> = samples
+        .iter()
+        .map(|s| Estimate {
+            time_s: s.time_s,
+            status: status::INPUT_INVALID,
+            ..Estimate::default()
+        })
+        .collect();
+    let usable = |s: &&FdrSample| est.sample_is_usable(s);
+    let (Some(first), Some(last)) = (samples.iter().find(usable), samples.iter().rev().find(usable)) else {
         return Ok(out);
     };
-    for k in (1..=h).rev() {
-        let mut s = *first;
-        s.time_s -= k as f64 * dt;
-        est.step(&s);
-    }
-    let push = |e: Estimate, out: &mut Vec<Estimate>| {
-        if out.len() < samples.len() {
-            out.push(e);
-        }
+    let (first, last) = (*first, *last);
+    let (t_start, t_end) = (samples[0].time_s, samples[samples.len() - 1].time_s);
+    let at = |template: FdrSample, time_s: f64| {
+        let mut s = template;
+        s.time_s = time_s;
+        s
     };
-    for s in samples {
-        let e = est.step(s);
-        if out.is_empty() && e.status & status::WARMING_UP != 0 {
+    let lead = (1..=h).rev().map(|k| at(first, t_start - k as f64 * dt));
+    let trail = (1..=h).map(|k| at(last, t_end + k as f64 * dt));
+    // Estimates come out in time order; match each to its input by time.
+    let mut cursor = 0;
+    for s in lead.chain(samples.iter().copied()).chain(trail) {
+        let e = est.step(&s);
+        if e.status & status::WARMING_UP != 0 {
             continue;
         }
-        push(e, &mut out);
-    }
-    for k in 1..=h {
-        let mut s = *last;
-        s.time_s += k as f64 * dt;
-        let e = est.step(&s);
-        push(e, &mut out);
+        while cursor < samples.len() && samples[cursor].time_s < e.time_s {
+            cursor += 1;
+        }
+        if cursor < samples.len() && samples[cursor].time_s == e.time_s {
+            out[cursor] = e;
+            cursor += 1;
+        }
     }
     Ok(out)
 }

@@ -112,6 +112,15 @@ impl Window {
         self.head = (self.head + 1) % self.n;
         self.filled = (self.filled + 1).min(self.n);
     }
+    /// Samples held so far (at most the window length).
+    pub fn filled(&self) -> usize {
+        self.filled
+    }
+    /// Whether the buffer's bookkeeping fits a window of `n` samples (for
+    /// state restored from bytes, which skip the constructor).
+    pub fn is_consistent_with(&self, n: usize) -> bool {
+        self.n == n && n <= MAX_WINDOW && self.head < n && self.filled <= n
+    }
     pub fn is_full(&self) -> bool {
         self.filled == self.n
     }

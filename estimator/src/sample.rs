@@ -62,6 +62,13 @@ pub mod status {
     pub const LOW_SPEED: u32 = 1 << 5;
     /// External aerodynamics configured but not supplied.
     pub const NO_EXTERNAL_AERO: u32 = 1 << 6;
+    /// A sample inside the filter window was bad and replaced by the last
+    /// good one: the smoothed values and derivatives are not trustworthy
+    /// until it has left the window (`filter_window_samples - 1` frames).
+    pub const HELD_IN_WINDOW: u32 = 1 << 7;
+    /// The frame spacing broke (a gap, a repeat or time going backwards):
+    /// the window restarted at this sample.
+    pub const TIME_DISCONTINUITY: u32 = 1 << 8;
 }
 
 /// Forces on one gear leg (N). Friction is positive when it retards the

@@ -56,12 +56,12 @@ fn negative_mass_is_rejected() {
 #[test]
 fn main_gear_ahead_of_nose_is_rejected() {
     let m = err(&replace(
-        "contact_m = [-0.5, -1.65, 1.85]",
-        "contact_m = [6.0, -1.65, 1.85]",
+        "contact_m = [-0.55, -1.65, 1.50]",
+        "contact_m = [6.0, -1.65, 1.50]",
     ));
     assert_eq!(
         m,
-        "aircraft file test.toml: `gear.nose.contact_m` = [5.0, 0.0, 1.85]: nose gear must be ahead of (larger x than) both main gears"
+        "aircraft file test.toml: `gear.nose.contact_m` = [5.95, 0.0, 1.5]: nose gear must be ahead of (larger x than) both main gears"
     );
 }
 

@@ -32,25 +32,26 @@ fn settle(s: FdrSample, cfg: EstimatorConfig) -> Estimate {
 
 #[test]
 fn at_rest_loads_split_by_cg_position() {
-    // W = 6400 kg * 9.80665 = 62 762.56 N; nose arm 5.0 m, main arm 0.5 m:
-    // nose 62 762.56 * 0.5 / 5.5 = 5 705.687 N, each main 28 528.436 N.
+    // W = 6400 kg * 9.80665 = 62 762.56 N; wheelbase 6.5 m, CG 0.55 m ahead
+    // of the mains: nose 62 762.56 * 0.55 / 6.5 = 5 310.678 N, each main
+    // (62 762.56 - 5 310.678) / 2 = 28 725.941 N.
     let e = settle(still(0.0, 0.0, 0.0), EstimatorConfig::default());
     assert!(
-        (e.gear[0].normal_load_n - 5_705.687).abs() < 1e-3,
+        (e.gear[0].normal_load_n - 5_310.678).abs() < 1e-3,
         "{}",
         e.gear[0].normal_load_n
     );
-    assert!((e.gear[1].normal_load_n - 28_528.436).abs() < 1e-3);
-    assert!((e.gear[2].normal_load_n - 28_528.436).abs() < 1e-3);
+    assert!((e.gear[1].normal_load_n - 28_725.941).abs() < 1e-3);
+    assert!((e.gear[2].normal_load_n - 28_725.941).abs() < 1e-3);
     assert!(e.mu_longitudinal.abs() < 1e-12);
 }
 
 #[test]
 fn deceleration_is_positive_friction_and_loads_the_nose() {
     // fx = -3 m/s^2: friction 6400 * 3 = 19 200 N retarding, mu = 19 200 /
-    // 62 762.56 = 0.305915. The friction acts 1.85 m below the CG, pitching
-    // the nose down by 1.85 * 19 200 = 35 520 N m, which the 5.5 m wheelbase
-    // turns into 6 458.18 N more on the nose: 12 163.87 N.
+    // 62 762.56 = 0.305915. The friction acts 1.50 m below the CG, pitching
+    // the nose down by 1.50 * 19 200 = 28 800 N m, which the 6.5 m wheelbase
+    // turns into 4 430.77 N more on the nose: 9 741.45 N.
     let e = settle(still(-3.0, 0.0, 0.0), EstimatorConfig::default());
     assert!(e.valid);
     assert!((e.longitudinal_friction_n - 19_200.0).abs() < 1e-6);
@@ -60,7 +61,7 @@ fn deceleration_is_positive_friction_and_loads_the_nose() {
         e.mu_longitudinal
     );
     assert!(
-        (e.gear[0].normal_load_n - 12_163.87).abs() < 1e-2,
+        (e.gear[0].normal_load_n - 9_741.45).abs() < 1e-2,
         "{}",
         e.gear[0].normal_load_n
     );
@@ -112,19 +113,38 @@ fn cfg_clone(heading_deg: f64) -> EstimatorConfig {
 }
 
 #[test]
-fn headwind_aero_drag_is_not_counted_as_friction() {
-    // Same deceleration with aero drag: friction is what is left over.
+fn aero_drag_and_lift_are_taken_out_of_the_tyre_forces() {
+    // 40 m/s at alpha = beta = 0, ISA sea level (rho = 101 325 / (287.05287 *
+    // 288.15) = 1.225000), full flap 0.61 rad, spoilers out, idle thrust 0.
+    // From aircraft/bizjet.toml: ground-effect height 1.50 - 0.35 = 1.15 m;
+    // lift factor 1 + 0.10 exp(-1.15 / (0.25 * 15.49)) = 1.074302;
+    // CL = (0.15 + 1.45 * 0.61 - 0.90) * 1.074302 = 0.144494;
+    // McCormick (16 * 1.15 / 15.49)^2 / (1 + ...) = 0.585236;
+    // CD = 0.022 + 0.015 + 0.061 + 0.06 + 0.0508 CL^2 0.585236 = 0.158621;
+    // q S = 0.5 * 1.225 * 40^2 * 30.7 = 30 086.0 N: drag 4 772.26 N, lift
+    // 4 347.26 N. With fx = -3 m/s^2 the tyres supply 19 200 - 4 772.26 =
+    // 14 427.74 N and carry 62 762.56 - 4 347.26 = 58 415.30 N: mu 0.246986.
     let mut s = still(-3.0, 0.0, 0.0);
-    s.true_airspeed_mps = 45.0;
-    s.ground_speed_mps = 45.0;
+    s.true_airspeed_mps = 40.0;
+    s.ground_speed_mps = 40.0;
     s.flap_rad = 0.61;
     s.spoiler_fraction = 1.0;
     let e = settle(s, EstimatorConfig::default());
     assert!(e.valid);
     assert!(
-        e.longitudinal_friction_n < 19_200.0 - 1_000.0,
+        (e.longitudinal_friction_n - 14_427.74).abs() < 0.01,
         "{}",
         e.longitudinal_friction_n
+    );
+    assert!(
+        (e.total_normal_load_n - 58_415.30).abs() < 0.01,
+        "{}",
+        e.total_normal_load_n
+    );
+    assert!(
+        (e.mu_longitudinal - 0.246_986).abs() < 1e-6,
+        "{}",
+        e.mu_longitudinal
     );
 }
 

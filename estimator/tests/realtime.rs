@@ -94,13 +94,56 @@ fn nan_input_is_flagged_and_the_estimator_recovers_next_sample() {
         if k < 8 {
             continue;
         }
-        // The estimate about input bad_k comes out 4 frames later.
+        // The estimate about input bad_k comes out 4 frames later and says
+        // its input was bad; the 8 estimates whose window still holds the
+        // replacement say so too; after that the estimator is back.
         if k == bad_k + 4 {
             assert!(!e.valid);
             assert_ne!(e.status & status::INPUT_INVALID, 0);
             assert_eq!(e.time_s, bad_k as f64 * DT);
+        } else if (bad_k..bad_k + 9).contains(&k) {
+            assert!(!e.valid, "k={k}");
+            assert_eq!(e.status, status::HELD_IN_WINDOW, "k={k}");
         } else {
             assert!(e.valid, "k={k} status={:#x}", e.status);
+        }
+    }
+}
+
+#[test]
+fn a_missing_frame_restarts_the_window_instead_of_differentiating_across_it() {
+    let mut est = Estimator::new(Aircraft::default_bizjet(), EstimatorConfig::default()).unwrap();
+    let mut statuses = Vec::new();
+    for k in (0..40).filter(|k| *k != 20) {
+        statuses.push((k, est.step(&sample(k))));
+    }
+    for (k, e) in statuses {
+        match k {
+            21 => assert_ne!(e.status & status::TIME_DISCONTINUITY, 0),
+            22..=28 => assert_ne!(e.status & status::WARMING_UP, 0, "k={k}"),
+            29.. => {
+                assert!(e.valid, "k={k}");
+                assert!((e.body_rates_radps.y() - 0.02).abs() < 1e-12);
+            }
+            8..=19 => assert!(e.valid),
+            _ => {}
+        }
+    }
+}
+
+#[test]
+fn offline_mode_keeps_one_estimate_per_input_even_after_a_bad_start() {
+    let mut samples: Vec<FdrSample> = (0..40).map(sample).collect();
+    samples[0].mass_kg = f64::NAN;
+    samples[1].specific_force_body_mps2 = Vec3::new(f64::NAN, 0.0, 0.0);
+    let off = estimate_offline(Aircraft::default_bizjet(), EstimatorConfig::default(), &samples).unwrap();
+    assert_eq!(off.len(), samples.len());
+    for (j, e) in off.iter().enumerate() {
+        assert_eq!(e.time_s, samples[j].time_s, "j={j}");
+        match j {
+            0 | 1 => assert_ne!(e.status & status::INPUT_INVALID, 0),
+            2..=5 => assert_ne!(e.status & status::HELD_IN_WINDOW, 0, "j={j}"),
+            _ => assert!(e.valid, "j={j} status={:#x}", e.status),
         }
     }
 }

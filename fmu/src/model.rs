@@ -128,6 +128,10 @@ impl Snapshot {
         {
             return Err("the serialized FMU state has the wrong number of variables".into());
         }
+        if let Some(e) = &s.estimator {
+            e.check_restored()
+                .map_err(|e| format!("the serialized FMU state is corrupt: {e}"))?;
+        }
         Ok(s)
     }
 }
@@ -666,6 +670,16 @@ impl Model {
         if !current_communication_point.is_finite() {
             return self.error(&format!(
                 "{call}: currentCommunicationPoint {current_communication_point} is not finite"
+            ));
+        }
+        // Co-simulation time is continuous: each step starts where the last
+        // one ended (the standard's rule; a master that skips or repeats a
+        // point would feed the filter unevenly spaced frames).
+        if (current_communication_point - self.time).abs() > STEP_TOLERANCE * interval {
+            return self.error(&format!(
+                "{call}: currentCommunicationPoint {current_communication_point} s is not the end of the \
+                 previous step ({} s)",
+                self.time
             ));
         }
         let sample = self.sample(current_communication_point);

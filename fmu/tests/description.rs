@@ -131,3 +131,40 @@ fn outputs_listed_in_model_structure() {
     assert_eq!(x3.matches("<Output valueReference=").count(), n_out);
     assert!(x2.contains(runway_friction_fmu::GUID) && x3.contains(runway_friction_fmu::GUID));
 }
+
+#[test]
+fn aircraft_parameter_starts_are_the_shipped_aircraft_file() {
+    // The override parameters take effect only when they differ from their
+    // start value, so each start must be the shipped file's value: the
+    // aircraft file is the source, the table must follow it.
+    use runway_friction_fmu::variables::{by_name, Start};
+    let a = estimator::Aircraft::default_bizjet();
+    let g = &a.gear;
+    let expect = [
+        ("aircraft_mass", a.mass.mass_kg),
+        ("aircraft_cg_x", a.mass.cg_m[0]),
+        ("aircraft_cg_y", a.mass.cg_m[1]),
+        ("aircraft_cg_z", a.mass.cg_m[2]),
+        ("aircraft_ixx", a.mass.ixx_kg_m2),
+        ("aircraft_iyy", a.mass.iyy_kg_m2),
+        ("aircraft_izz", a.mass.izz_kg_m2),
+        ("aircraft_ixz", a.mass.ixz_kg_m2),
+        ("nose_gear_x", g.nose.contact_m[0]),
+        ("nose_gear_y", g.nose.contact_m[1]),
+        ("nose_gear_z", g.nose.contact_m[2]),
+        ("left_gear_x", g.left.contact_m[0]),
+        ("left_gear_y", g.left.contact_m[1]),
+        ("left_gear_z", g.left.contact_m[2]),
+        ("right_gear_x", g.right.contact_m[0]),
+        ("right_gear_y", g.right.contact_m[1]),
+        ("right_gear_z", g.right.contact_m[2]),
+    ];
+    for (name, value) in expect {
+        let v = by_name(name).unwrap_or_else(|| panic!("no variable {name}"));
+        assert_eq!(
+            v.start,
+            Start::Real(value),
+            "{name}: start differs from aircraft/bizjet.toml; update fmu/src/variables.rs and run `cargo xtask model-description`"
+        );
+    }
+}

@@ -187,10 +187,10 @@ fn write_row(w: &mut impl Write, row: &[f64]) -> io::Result<()> {
         first = false;
         if v.is_nan() {
             // Empty cell: no value yet.
-        } else if v.fract() == 0.0 && v.abs() < 1e15 {
-            write!(w, "{}", *v as i64)?;
         } else {
-            write!(w, "{v:.9e}")?;
+            // Display is the shortest round-trip form ("3" for 3.0, "-0"
+            // for -0.0): the file holds every value to the last bit.
+            write!(w, "{v}")?;
         }
     }
     w.write_all(b"\n")
@@ -249,6 +249,27 @@ pub fn write_fdr_csv(w: &mut impl Write, frames: &[FdrFrame]) -> io::Result<()> 
         row.clear();
         row.push(f.sample.time_s);
         row.extend_from_slice(&f.raw);
+        write_row(w, &row)?;
+    }
+    Ok(())
+}
+
+/// The recorder frames as the FMU's inputs (SI, FMU variable names, booleans
+/// as 0/1, a `time` column first): what an FMI master feeds the FMU, for
+/// replaying a landing in another tool such as fmpy.
+pub fn write_fmu_inputs_csv(w: &mut impl Write, frames: &[FdrFrame]) -> io::Result<()> {
+    use crate::cosim::{fmu_inputs, BOOL_INPUTS, N_REAL_INPUTS, REAL_INPUTS};
+    let mut header = vec!["time"];
+    header.extend_from_slice(&REAL_INPUTS[..N_REAL_INPUTS]);
+    header.extend_from_slice(&BOOL_INPUTS);
+    writeln!(w, "{}", header.join(","))?;
+    let mut row = Vec::with_capacity(header.len());
+    for f in frames {
+        let (reals, flags) = fmu_inputs(&f.sample);
+        row.clear();
+        row.push(f.sample.time_s);
+        row.extend_from_slice(&reals);
+        row.extend(flags.iter().map(|b| if *b { 1.0 } else { 0.0 }));
         write_row(w, &row)?;
     }
     Ok(())

@@ -196,7 +196,6 @@ pub struct Simulator {
     truth: TruthSample,
 }
 
-
 // Allocation-free, nalgebra-free vector helpers for the hot path (the
 // generic nalgebra calls dominate a debug build's run time); frames stay typed.
 #[inline]
@@ -233,13 +232,25 @@ impl Dcm {
         let n = (w * w + x * x + y * y + z * z).sqrt();
         let (w, x, y, z) = (w / n, x / n, y / n, z / n);
         Dcm([
-            [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)],
-            [2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)],
-            [2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)],
+            [
+                1.0 - 2.0 * (y * y + z * z),
+                2.0 * (x * y - w * z),
+                2.0 * (x * z + w * y),
+            ],
+            [
+                2.0 * (x * y + w * z),
+                1.0 - 2.0 * (x * x + z * z),
+                2.0 * (y * z - w * x),
+            ],
+            [
+                2.0 * (x * z - w * y),
+                2.0 * (y * z + w * x),
+                1.0 - 2.0 * (x * x + y * y),
+            ],
         ])
     }
     #[inline]
-    fn to_runway(&self, v: Vec3<Body>) -> Vec3<Runway> {
+    fn body_to_runway(&self, v: Vec3<Body>) -> Vec3<Runway> {
         let m = &self.0;
         Vec3::new(
             m[0][0] * v.x() + m[0][1] * v.y() + m[0][2] * v.z(),
@@ -248,7 +259,7 @@ impl Dcm {
         )
     }
     #[inline]
-    fn to_body(&self, v: Vec3<Runway>) -> Vec3<Body> {
+    fn runway_to_body(&self, v: Vec3<Runway>) -> Vec3<Body> {
         let m = &self.0;
         Vec3::new(
             m[0][0] * v.x() + m[1][0] * v.y() + m[2][0] * v.z(),
@@ -290,7 +301,11 @@ impl Simulator {
     pub fn new(aircraft: Aircraft, scenario: Scenario, seed: u64) -> Result<Self, String> {
         let lc = &scenario.landing;
         lc.validate().map_err(|(f, m)| format!("landing.{f}: {m}"))?;
-        scenario.runway.surface.validate().map_err(|e| format!("runway.surface: {e}"))?;
+        scenario
+            .runway
+            .surface
+            .validate()
+            .map_err(|e| format!("runway.surface: {e}"))?;
         let contacts = aircraft.gear_contacts_from_cg();
         let static_loads = aircraft.static_gear_loads_n(aircraft.mass.mass_kg);
         let legs = [&aircraft.gear.nose, &aircraft.gear.left, &aircraft.gear.right];
@@ -346,7 +361,11 @@ impl Simulator {
             -v * gamma.sin(),
         );
         let mut x = [0.0; NX];
-        put3(&mut x, POS, Vec3::<Runway>::new(0.0, 0.0, -lc.initial_cg_height_m));
+        put3(
+            &mut x,
+            POS,
+            Vec3::<Runway>::new(0.0, 0.0, -lc.initial_cg_height_m),
+        );
         put3(&mut x, VEL, c_ned_runway.inverse() * v_ned);
         let q = c_rb.quaternion();
         x[QUAT..QUAT + 4].copy_from_slice(&[q.w, q.i, q.j, q.k]);
@@ -409,7 +428,9 @@ impl Simulator {
     /// Set every wheel's angular speed (e.g. pre-spun for verification runs).
     pub fn set_wheel_speeds_radps(&mut self, w: [f64; N_GEAR]) {
         self.x[WHEEL..WHEEL + N_GEAR].copy_from_slice(&w);
-        self.truth = self.evaluate(self.time_s(), &self.x.clone(), &self.controls.clone()).1;
+        self.truth = self
+            .evaluate(self.time_s(), &self.x.clone(), &self.controls.clone())
+            .1;
     }
     /// Free-rolling wheel speeds at the current ground speed.
     pub fn spin_up_wheels(&mut self) {
@@ -464,7 +485,11 @@ impl Simulator {
                     && e.max_reverse_thrust_n > 0.0
                     && td.is_some_and(|t0| t >= t0 + 1.0)
                     && tr.ground_speed_mps > lc.reverse_cancel_speed_mps;
-                thrust[i] = if reverse { -e.max_reverse_thrust_n } else { e.idle_thrust_n };
+                thrust[i] = if reverse {
+                    -e.max_reverse_thrust_n
+                } else {
+                    e.idle_thrust_n
+                };
             }
         }
         self.controls.net_thrust_n = thrust;
@@ -506,11 +531,11 @@ impl Simulator {
         let vel: Vec3<Runway> = v3(x, VEL);
         let omega: Vec3<Body> = v3(x, RATES);
         let ez_b = Vec3::<Body>::new(0.0, 0.0, 1.0);
-        let zb_r = c.to_runway(ez_b);
+        let zb_r = c.body_to_runway(ez_b);
         let cos_t = zb_r.z().max(0.2);
 
         // Heading in the runway plane (the estimator's along/across axes).
-        let x_r = c.to_runway(Vec3::<Body>::new(1.0, 0.0, 0.0));
+        let x_r = c.body_to_runway(Vec3::<Body>::new(1.0, 0.0, 0.0));
         let (s_h, c_h) = x_r.y().atan2(x_r.x()).sin_cos();
 
         let mut dx = [0.0; NX];
@@ -523,10 +548,10 @@ impl Simulator {
         let mut tyre_m_b = Vec3::<Body>::zero();
         for i in 0..N_GEAR {
             let g = &self.gear[i];
-            let p_ext = add(pos, c.to_runway(g.extended_point));
+            let p_ext = add(pos, c.body_to_runway(g.extended_point));
             let s = (p_ext.z() / cos_t).max(0.0);
             let r_c = sub(g.extended_point, scale(ez_b, s));
-            let v_c = add(vel, c.to_runway(cross(omega, r_c)));
+            let v_c = add(vel, c.body_to_runway(cross(omega, r_c)));
             let sdot = v_c.z() / cos_t;
             let mut strut = g.stiffness * s + g.damping * sdot;
             if s > g.max_stroke {
@@ -535,7 +560,7 @@ impl Simulator {
             let n = if s > 0.0 { strut.max(0.0) } else { 0.0 };
 
             let delta = if i == 0 { u.steering_rad } else { 0.0 };
-            let fwd_r = c.to_runway(Vec3::<Body>::new(delta.cos(), delta.sin(), 0.0));
+            let fwd_r = c.body_to_runway(Vec3::<Body>::new(delta.cos(), delta.sin(), 0.0));
             let h = fwd_r.x().hypot(fwd_r.y()).max(1e-9);
             let e_f = Vec3::<Runway>::new(fwd_r.x() / h, fwd_r.y() / h, 0.0);
             let e_l = Vec3::<Runway>::new(-e_f.y(), e_f.x(), 0.0);
@@ -544,9 +569,10 @@ impl Simulator {
             let speed = vx.hypot(vy);
             let omega_w = x[WHEEL + i];
             let slip_state = x[SLIP + i].clamp(-1.0, 1.0);
-            let alpha = vy
-                .atan2(vx.abs().max(SLIP_ANGLE_MIN_SPEED_MPS))
-                .clamp(-tyre::cornering::MAX_SLIP_ANGLE_RAD, tyre::cornering::MAX_SLIP_ANGLE_RAD);
+            let alpha = vy.atan2(vx.abs().max(SLIP_ANGLE_MIN_SPEED_MPS)).clamp(
+                -tyre::cornering::MAX_SLIP_ANGLE_RAD,
+                tyre::cornering::MAX_SLIP_ANGLE_RAD,
+            );
             let (mu_x, mu_y, rr) = if n > 0.0 {
                 // Below the tyre model's static speed its coefficient is the
                 // held-brake limit whatever the slip; near standstill the
@@ -568,8 +594,11 @@ impl Simulator {
             };
             // Tyre force on the aircraft, runway axes: friction opposes the
             // wheel's slip, the normal load is along the runway normal (up).
-            let f_r = add(add(scale(e_f, -mu_x * n), scale(e_l, -mu_y * n)), Vec3::new(0.0, 0.0, -n));
-            let f_b = c.to_body(f_r);
+            let f_r = add(
+                add(scale(e_f, -mu_x * n), scale(e_l, -mu_y * n)),
+                Vec3::new(0.0, 0.0, -n),
+            );
+            let f_b = c.runway_to_body(f_r);
             tyre_f_b = add(tyre_f_b, f_b);
             tyre_m_b = add(tyre_m_b, cross(r_c, f_b));
 
@@ -625,11 +654,15 @@ impl Simulator {
 
         // Air data.
         let wind = self.wind.wind_runway_mps(t);
-        let v_air_b = c.to_body(sub(vel, wind));
+        let v_air_b = c.runway_to_body(sub(vel, wind));
         let tas = v_air_b.norm();
         let alpha = v_air_b.z().atan2(v_air_b.x());
-        let beta = if tas > 1e-6 { (v_air_b.y() / tas).clamp(-1.0, 1.0).asin() } else { 0.0 };
-        let aero_height = -add(pos, c.to_runway(self.aero_reference)).z();
+        let beta = if tas > 1e-6 {
+            (v_air_b.y() / tas).clamp(-1.0, 1.0).asin()
+        } else {
+            0.0
+        };
+        let aero_height = -add(pos, c.body_to_runway(self.aero_reference)).z();
         let aero = if lc.aero_enabled {
             aero_wrench(
                 ac,
@@ -652,7 +685,7 @@ impl Simulator {
         let m = ac.mass.mass_kg;
         let f_b = add(add(aero.force_n, thrust.force_n), tyre_f_b);
         let m_b = add(add(aero.moment_n_m, thrust.moment_n_m), tyre_m_b);
-        let acc_r = add(self.gravity_runway, scale(c.to_runway(f_b), 1.0 / m));
+        let acc_r = add(self.gravity_runway, scale(c.body_to_runway(f_b), 1.0 / m));
         put3(&mut dx, POS, vel);
         put3(&mut dx, VEL, acc_r);
         // q_dot = q (x) (0, omega) / 2.
@@ -688,7 +721,7 @@ impl Simulator {
         truth.wind_runway_mps = wind;
         truth.cg_height_m = -pos.z();
         truth.aero_height_m = aero_height;
-        truth.pressure_altitude_m = self.scenario.runway.elevation_m + (self.c_ned_runway * pos).z() * -1.0;
+        truth.pressure_altitude_m = self.scenario.runway.elevation_m + -(self.c_ned_runway * pos).z();
         truth.outside_air_temperature_k = self.scenario.runway.outside_air_temperature_k;
         let total_n: f64 = truth.gear.iter().map(|g| g.normal_load_n).sum();
         truth.total_normal_load_n = total_n;

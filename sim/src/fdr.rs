@@ -280,16 +280,25 @@ impl FdrConfig {
 
     pub fn validate(&self) -> Result<(), String> {
         if !(self.frame_rate_hz.is_finite() && self.frame_rate_hz > 0.0 && self.frame_rate_hz <= 1000.0) {
-            return Err(format!("fdr frame_rate_hz = {}: must be in (0, 1000] Hz", self.frame_rate_hz));
+            return Err(format!(
+                "fdr frame_rate_hz = {}: must be in (0, 1000] Hz",
+                self.frame_rate_hz
+            ));
         }
         let mut c = self.clone();
         for p in c.params_mut() {
             if !(p.interval_s.is_finite() && p.interval_s > 0.0) {
-                return Err(format!("fdr parameter interval_s = {}: must be positive", p.interval_s));
+                return Err(format!(
+                    "fdr parameter interval_s = {}: must be positive",
+                    p.interval_s
+                ));
             }
-            if !(p.resolution.is_finite() && p.resolution >= 0.0 && p.noise_sigma.is_finite() && p.noise_sigma >= 0.0)
-                || !p.bias.is_finite()
-            {
+            let ok = p.resolution.is_finite()
+                && p.resolution >= 0.0
+                && p.noise_sigma.is_finite()
+                && p.noise_sigma >= 0.0
+                && p.bias.is_finite();
+            if !ok {
                 return Err("fdr parameter resolution/noise_sigma must be >= 0 and bias finite".into());
             }
         }
@@ -380,7 +389,9 @@ impl FdrRecorder {
             c if c == Channel::Spoiler as usize => t.spoiler_fraction,
             c if c == Channel::Flap as usize => t.flap_rad.to_degrees(),
             c if c == Channel::BrakePressureLeft as usize => t.gear[1].brake_command * FULL_BRAKE_PRESSURE_PA,
-            c if c == Channel::BrakePressureRight as usize => t.gear[2].brake_command * FULL_BRAKE_PRESSURE_PA,
+            c if c == Channel::BrakePressureRight as usize => {
+                t.gear[2].brake_command * FULL_BRAKE_PRESSURE_PA
+            }
             c if c == Channel::AirGround as usize => {
                 if t.weight_on_wheels {
                     1.0
@@ -402,7 +413,8 @@ impl FdrRecorder {
             let spec = self.specs[ch];
             let mut v = Self::measure(ch, t);
             let discrete = ch == Channel::AirGround as usize;
-            let unused_engine = ch >= Channel::Thrust0 as usize && ch - Channel::Thrust0 as usize >= self.n_engines;
+            let unused_engine =
+                ch >= Channel::Thrust0 as usize && ch - Channel::Thrust0 as usize >= self.n_engines;
             if !discrete && !unused_engine {
                 if self.config.bias {
                     v += spec.bias;

@@ -1,5 +1,6 @@
-//! One landing end to end: simulate the truth, record the FDR, run the
-//! estimator on the frames (in-process), and summarise.
+//! One landing end to end: simulate the truth, record the FDR, run an
+//! estimator on the frames (the packaged FMU through the FMI API, or the
+//! library in-process), optionally write a Rerun recording, and summarise.
 //!
 //! The two averages are the thesis's (section 4.1.1): over the ground roll,
 //! from touchdown (main-gear weight on wheels) to the stop, and during full
@@ -8,9 +9,11 @@
 //! stamp (the sample they describe, i.e. after the estimator's delay), and
 //! only valid estimates are averaged.
 
+use crate::cosim::FrictionEstimator;
 use crate::dynamics::{Simulator, TruthSample};
 use crate::fdr::{FdrConfig, FdrFrame, FdrRecorder};
 use crate::rcam::{braking_action, BrakingAction};
+use crate::record::LandingRecorder;
 use crate::scenario::{Scenario, SimError};
 use estimator::{Aircraft, Estimate, Estimator, EstimatorConfig};
 use serde::Serialize;
@@ -115,22 +118,47 @@ impl Phase {
     }
 }
 
-/// Simulate, record, estimate. `progress` is called about once per simulated
-/// second with the truth.
+/// The estimator settings a run uses: the recorder's frame interval and the
+/// scenario's runway over `options.estimator`.
+pub fn estimator_config(
+    aircraft: &Aircraft,
+    scenario: &Scenario,
+    options: &RunOptions,
+) -> Result<EstimatorConfig, SimError> {
+    let fdr = FdrRecorder::new(options.fdr.clone(), aircraft).map_err(SimError::Invalid)?;
+    Ok(EstimatorConfig {
+        sample_interval_s: fdr.frame_interval_s(),
+        runway: scenario.runway.orientation,
+        ..options.estimator.clone()
+    })
+}
+
+/// Simulate, record, estimate in-process. `progress` is called about once
+/// per simulated second with the truth.
 pub fn run_landing(
     aircraft: &Aircraft,
     scenario: &Scenario,
     options: &RunOptions,
+    progress: impl FnMut(&TruthSample),
+) -> Result<LandingResult, SimError> {
+    let mut est = Estimator::new(aircraft.clone(), estimator_config(aircraft, scenario, options)?)?;
+    run_landing_with(aircraft, scenario, options, &mut est, None, progress)
+}
+
+/// Simulate, record and estimate with `est` (for example the FMU), logging
+/// to `recorder` when given. On an estimator error the run stops and the
+/// error is returned; the recorder stays with the caller, who closes it.
+pub fn run_landing_with(
+    aircraft: &Aircraft,
+    scenario: &Scenario,
+    options: &RunOptions,
+    est: &mut dyn FrictionEstimator,
+    mut recorder: Option<&mut LandingRecorder>,
     mut progress: impl FnMut(&TruthSample),
 ) -> Result<LandingResult, SimError> {
-    let mut sim = Simulator::new(aircraft.clone(), scenario.clone(), options.seed).map_err(SimError::Invalid)?;
+    let mut sim =
+        Simulator::new(aircraft.clone(), scenario.clone(), options.seed).map_err(SimError::Invalid)?;
     let mut fdr = FdrRecorder::new(options.fdr.clone(), aircraft).map_err(SimError::Invalid)?;
-    let est_cfg = EstimatorConfig {
-        sample_interval_s: fdr.frame_interval_s(),
-        runway: scenario.runway.orientation,
-        ..options.estimator.clone()
-    };
-    let mut est = Estimator::new(aircraft.clone(), est_cfg)?;
 
     let mut truth = Vec::new();
     let mut frames = Vec::new();
@@ -160,8 +188,15 @@ pub fn run_landing(
             }
             fb_end = t.time_s;
         }
+        if let Some(r) = recorder.as_deref_mut() {
+            r.truth(t, sim.finished())?;
+        }
         if let Some(f) = fdr.push(t) {
-            estimates.push(est.step(&f.sample));
+            let e = est.step(&f.sample)?;
+            if let Some(r) = recorder.as_deref_mut() {
+                r.frame(&f, &e)?;
+            }
+            estimates.push(e);
             frames.push(f);
         }
         if options.keep_truth {
@@ -175,20 +210,41 @@ pub fn run_landing(
         let t = *sim.step();
         handle(&t, &sim)?;
         k += 1;
-        if k % steps_per_s == 0 {
+        if k.is_multiple_of(steps_per_s) {
             progress(&t);
         }
     }
+    est.finish()?;
     let elapsed = wall.elapsed().as_secs_f64();
     let last = *sim.truth();
     let td = sim.touchdown_time_s().unwrap_or(f64::NAN);
     let t_stop = last.time_s;
 
     let in_phase = |e: &&Estimate, a: f64, b: f64| e.valid && e.time_s >= a - 1e-9 && e.time_s <= b + 1e-9;
-    let est_roll = mean(estimates.iter().filter(|e| in_phase(e, td, t_stop)).map(|e| e.mu_longitudinal));
-    let est_brk = mean(estimates.iter().filter(|e| in_phase(e, fb_start, fb_end)).map(|e| e.mu_longitudinal));
-    let est_brk_b = mean(estimates.iter().filter(|e| in_phase(e, fb_start, fb_end)).map(|e| e.mu_braking));
-    let est_lat = mean(estimates.iter().filter(|e| in_phase(e, td, t_stop)).map(|e| e.mu_lateral));
+    let est_roll = mean(
+        estimates
+            .iter()
+            .filter(|e| in_phase(e, td, t_stop))
+            .map(|e| e.mu_longitudinal),
+    );
+    let est_brk = mean(
+        estimates
+            .iter()
+            .filter(|e| in_phase(e, fb_start, fb_end))
+            .map(|e| e.mu_longitudinal),
+    );
+    let est_brk_b = mean(
+        estimates
+            .iter()
+            .filter(|e| in_phase(e, fb_start, fb_end))
+            .map(|e| e.mu_braking),
+    );
+    let est_lat = mean(
+        estimates
+            .iter()
+            .filter(|e| in_phase(e, td, t_stop))
+            .map(|e| e.mu_lateral),
+    );
     let friction_limited = braking.n > 0;
     let summary = Summary {
         surface: scenario.runway.surface.name.clone(),

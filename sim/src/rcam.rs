@@ -55,7 +55,11 @@ pub fn braking_action(mu_braking: f64, friction_limited: bool) -> Option<Braking
     let report = format!(
         "BRAKING ACTION {} (RWYCC {rwycc}), estimated airplane braking coefficient {mu_braking:.2}{}",
         text.to_uppercase(),
-        if friction_limited { ", friction-limited" } else { ", NOT friction-limited (lower bound)" }
+        if friction_limited {
+            ", friction-limited"
+        } else {
+            ", NOT friction-limited (lower bound)"
+        }
     );
     Some(BrakingAction {
         rwycc,

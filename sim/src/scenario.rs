@@ -51,6 +51,11 @@ pub enum SimError {
     Estimator(#[from] estimator::ConfigError),
     #[error("{0}")]
     Invalid(String),
+    /// The estimator FMU failed; carries the FMU's own log lines.
+    #[error(transparent)]
+    Fmu(#[from] runway_friction_fmi_master::MasterError),
+    #[error(transparent)]
+    Recording(#[from] runway_friction_viewer::ViewerError),
 }
 
 /// A surface in a scenario: a built-in name or a full description.
@@ -143,8 +148,9 @@ impl Runway {
 
 /// Landing and simulation settings. Defaults reproduce the thesis's landing
 /// (section 4.1): 6.4 ft CG height with the mains touching, 100 kt, alpha
-/// and pitch 1 deg, wings level, full braking at 2.7 s, antiskid above 25 kt,
-/// 25 % braking below, stop below 2 kt.
+/// and pitch 1 deg, wings level, full braking at 2.7 s, stop below 2 kt.
+/// The antiskid's 25 kt hand-over to 25 % braking belongs to the antiskid
+/// (`antiskid::ANTISKID_MIN_SPEED_MPS`, `LOW_SPEED_BRAKE_FRACTION`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LandingConfig {
@@ -159,10 +165,6 @@ pub struct LandingConfig {
     pub flap_rad: f64,
     /// Time (from t = 0) at which full braking is commanded.
     pub brake_onset_s: f64,
-    /// Antiskid active (and full braking commanded) above this ground speed.
-    pub antiskid_min_speed_mps: f64,
-    /// Brake command below the antiskid speed (fraction of full).
-    pub low_speed_brake_command: f64,
     /// The run ends below this ground speed.
     pub stop_speed_mps: f64,
     /// Time for the ground spoilers to deploy fully after touchdown.
@@ -194,8 +196,6 @@ impl Default for LandingConfig {
             initial_pitch_rad: 1f64.to_radians(),
             flap_rad: 0.61,
             brake_onset_s: 2.7,
-            antiskid_min_speed_mps: 25.0 * KT_TO_MPS,
-            low_speed_brake_command: 0.25,
             stop_speed_mps: 2.0 * KT_TO_MPS,
             spoiler_deploy_s: 1.0,
             reverse_thrust: false,
@@ -231,15 +231,12 @@ impl LandingConfig {
         pos("stop_speed_mps", self.stop_speed_mps)?;
         pos("spoiler_deploy_s", self.spoiler_deploy_s)?;
         pos("max_time_s", self.max_time_s)?;
-        pos("slip_relaxation_radius_fraction", self.slip_relaxation_radius_fraction)?;
+        pos(
+            "slip_relaxation_radius_fraction",
+            self.slip_relaxation_radius_fraction,
+        )?;
         if !(self.brake_onset_s.is_finite() && self.brake_onset_s >= 0.0) {
             return Err(("brake_onset_s", format!("{} must be >= 0", self.brake_onset_s)));
-        }
-        if !(0.0..=1.0).contains(&self.low_speed_brake_command) {
-            return Err((
-                "low_speed_brake_command",
-                format!("{} must be in [0, 1]", self.low_speed_brake_command),
-            ));
         }
         for (n, v) in [
             ("initial_alpha_rad", self.initial_alpha_rad),
@@ -251,9 +248,6 @@ impl LandingConfig {
         }
         if !(self.flap_rad.is_finite() && (0.0..1.2).contains(&self.flap_rad)) {
             return Err(("flap_rad", format!("{} must be in [0, 1.2) rad", self.flap_rad)));
-        }
-        if !(self.antiskid_min_speed_mps.is_finite() && self.antiskid_min_speed_mps >= 0.0) {
-            return Err(("antiskid_min_speed_mps", format!("{}", self.antiskid_min_speed_mps)));
         }
         Ok(())
     }
@@ -286,7 +280,11 @@ impl Scenario {
     }
 
     /// Parse a scenario; `default_surface` is used when the file names none.
-    pub fn from_toml_str(text: &str, origin: &str, default_surface: Option<Surface>) -> Result<Self, SimError> {
+    pub fn from_toml_str(
+        text: &str,
+        origin: &str,
+        default_surface: Option<Surface>,
+    ) -> Result<Self, SimError> {
         let f: ScenarioFile = toml::from_str(text).map_err(|e| SimError::Scenario {
             origin: origin.to_string(),
             message: e.to_string().trim_end().to_string(),
@@ -303,7 +301,10 @@ impl Scenario {
             }
         }
         if !r.heading_deg.is_finite() {
-            return Err(field("runway.heading_deg", format!("{} must be finite", r.heading_deg)));
+            return Err(field(
+                "runway.heading_deg",
+                format!("{} must be finite", r.heading_deg),
+            ));
         }
         if !(r.gradient_percent.is_finite() && r.gradient_percent.abs() <= 5.0) {
             return Err(field(

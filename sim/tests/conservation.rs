@@ -125,3 +125,25 @@ fn brakes_off_rollout_decelerates_by_rolling_resistance_only_wet_uphill() {
     // Contaminant drag and a 1 % upslope (gravity along the runway).
     free_rollout(Surface::wet(), 0.01f64.atan());
 }
+
+/// The truth accelerometer is the non-gravitational acceleration: the
+/// state's acceleration less gravity, in body axes.
+#[test]
+fn truth_specific_force_is_acceleration_less_gravity_in_body_axes() {
+    let ac = Aircraft::default_bizjet();
+    let mut sc = Scenario::thesis(Surface::wet());
+    sc.runway.orientation.gradient_rad = 0.02;
+    let mut sim = Simulator::new(ac, sc, 0).unwrap();
+    for k in 0..4000 {
+        sim.step();
+        if k % 500 == 0 {
+            let t = *sim.truth();
+            let a = sim.acceleration_runway_mps2();
+            let g = sim.gravity_runway_mps2();
+            let c_br = t.attitude_runway.body_to::<estimator::Runway>().inverse();
+            let f = c_br * (a - g);
+            let d = (f - t.specific_force_body_mps2).norm();
+            assert!(d < 1e-9, "t = {}: |diff| = {d}", t.time_s);
+        }
+    }
+}

@@ -8,7 +8,9 @@
 use estimator::Aircraft;
 use runway_friction_sim::tyre::cornering::available_mu;
 use runway_friction_sim::tyre::{Surface, Tyre};
-use runway_friction_sim::{run_landing, CrosswindProfile, FdrConfig, LandingResult, RunOptions, Scenario, Summary};
+use runway_friction_sim::{
+    run_landing, CrosswindProfile, FdrConfig, LandingResult, RunOptions, Scenario, Summary,
+};
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -60,7 +62,12 @@ fn stopping_distance_and_friction_are_ordered_dry_wet_snow_ice() {
     assert!(w.mu_true_mean_full_braking > s.mu_true_mean_full_braking);
     assert!(w.mu_true_mean_ground_roll > s.mu_true_mean_ground_roll);
     for x in [&d, &w, &s] {
-        assert!(x.touchdown_time_s < 1.0, "{}: touchdown at {} s", x.surface, x.touchdown_time_s);
+        assert!(
+            x.touchdown_time_s < 1.0,
+            "{}: touchdown at {} s",
+            x.surface,
+            x.touchdown_time_s
+        );
         assert!((x.full_braking_start_s - 2.7).abs() < 0.01);
         assert!(!x.overrun);
     }
@@ -95,10 +102,26 @@ fn wet_ground_roll_mu_within_10_percent_of_thesis() {
 fn thesis_dry_and_wet_figures_within_10_percent() {
     let (d, w) = (summary("dry"), summary("wet"));
     let close = |got: f64, want: f64| (got / want - 1.0).abs() < 0.10;
-    assert!(close(d.mu_true_mean_full_braking, 0.56276), "dry braking {}", d.mu_true_mean_full_braking);
-    assert!(close(w.mu_true_mean_full_braking, 0.42144), "wet braking {}", w.mu_true_mean_full_braking);
-    assert!(close(d.mu_true_mean_ground_roll, 0.37248), "dry roll {}", d.mu_true_mean_ground_roll);
-    assert!(close(w.mu_true_mean_ground_roll, 0.30115), "wet roll {}", w.mu_true_mean_ground_roll);
+    assert!(
+        close(d.mu_true_mean_full_braking, 0.56276),
+        "dry braking {}",
+        d.mu_true_mean_full_braking
+    );
+    assert!(
+        close(w.mu_true_mean_full_braking, 0.42144),
+        "wet braking {}",
+        w.mu_true_mean_full_braking
+    );
+    assert!(
+        close(d.mu_true_mean_ground_roll, 0.37248),
+        "dry roll {}",
+        d.mu_true_mean_ground_roll
+    );
+    assert!(
+        close(w.mu_true_mean_ground_roll, 0.30115),
+        "wet roll {}",
+        w.mu_true_mean_ground_roll
+    );
 }
 
 /// During full braking the antiskid holds the main wheels near the peak of
@@ -136,8 +159,13 @@ fn estimator_at_50_hz_reproduces_the_full_braking_mu_within_1_percent() {
     for s in ["dry", "wet", "snow-ice"] {
         let x = summary(s);
         let e = x.mu_est_error_full_braking;
-        assert!(e.abs() < 0.01, "{s}: estimate {} vs truth {} ({:+.3} %)",
-            x.mu_est_mean_full_braking, x.mu_true_mean_full_braking, 100.0 * e);
+        assert!(
+            e.abs() < 0.01,
+            "{s}: estimate {} vs truth {} ({:+.3} %)",
+            x.mu_est_mean_full_braking,
+            x.mu_true_mean_full_braking,
+            100.0 * e
+        );
         assert!(x.valid_estimates > 300);
     }
 }
@@ -161,8 +189,16 @@ fn estimator_with_exact_recording_agrees_within_0_1_percent() {
 fn steady_crosswind_is_held_and_the_lateral_friction_is_estimated() {
     let r = landing("wet", Fdr::HighRate50, CrosswindProfile::Steady);
     let x = &r.summary;
-    assert!(x.max_lateral_deviation_m < 2.0, "lateral deviation {} m", x.max_lateral_deviation_m);
-    assert!(x.mu_lateral_true_mean_ground_roll > 0.02, "lateral mu {}", x.mu_lateral_true_mean_ground_roll);
+    assert!(
+        x.max_lateral_deviation_m < 2.0,
+        "lateral deviation {} m",
+        x.max_lateral_deviation_m
+    );
+    assert!(
+        x.mu_lateral_true_mean_ground_roll > 0.02,
+        "lateral mu {}",
+        x.mu_lateral_true_mean_ground_roll
+    );
     let rel = x.mu_lateral_est_mean_ground_roll / x.mu_lateral_true_mean_ground_roll - 1.0;
     assert!(rel.abs() < 0.2, "lateral estimate off by {:+.1} %", 100.0 * rel);
     assert!(x.mu_est_error_full_braking.abs() < 0.02);
@@ -174,7 +210,12 @@ fn steady_crosswind_is_held_and_the_lateral_friction_is_estimated() {
 fn summary_averages_are_the_truth_phase_means() {
     let r = landing("dry", Fdr::HighRate50, CrosswindProfile::None);
     let s = &r.summary;
-    let fb: Vec<f64> = r.truth.iter().filter(|t| t.full_braking).map(|t| t.mu_true).collect();
+    let fb: Vec<f64> = r
+        .truth
+        .iter()
+        .filter(|t| t.full_braking)
+        .map(|t| t.mu_true)
+        .collect();
     let m = fb.iter().sum::<f64>() / fb.len() as f64;
     assert!((m - s.mu_true_mean_full_braking).abs() < 1e-12);
     assert!((s.full_braking_end_s - s.full_braking_start_s - (fb.len() - 1) as f64 * 1e-3).abs() < 1e-6);
@@ -183,4 +224,30 @@ fn summary_averages_are_the_truth_phase_means() {
     // Touchdown to stop, and the stop is below 2 kt.
     let last = r.truth.last().unwrap();
     assert!(last.ground_speed_mps < 2.0 * 1852.0 / 3600.0);
+}
+
+/// A 1 % downhill runway heading 270 deg (a scenario file): gravity along
+/// the runway lengthens the stop, and the estimator, told the gradient,
+/// still recovers the coefficient within 1 %.
+#[test]
+fn downhill_runway_from_a_scenario_file_lengthens_the_stop_and_is_estimated() {
+    let text = "[runway]\nheading_deg = 270.0\ngradient_percent = -1.0\nsurface = \"dry\"\n";
+    let sc = Scenario::from_toml_str(text, "downhill.toml", None).unwrap();
+    let opts = RunOptions {
+        fdr: FdrConfig::high_rate(50.0),
+        keep_truth: false,
+        ..RunOptions::default()
+    };
+    let x = run_landing(&Aircraft::default_bizjet(), &sc, &opts, |_| {})
+        .unwrap()
+        .summary;
+    let level = summary("dry");
+    assert!(x.stopping_distance_m > level.stopping_distance_m * 1.01);
+    // Friction itself hardly changes (normal load cos(0.6 deg)).
+    assert!((x.mu_true_mean_full_braking / level.mu_true_mean_full_braking - 1.0).abs() < 0.01);
+    assert!(
+        x.mu_est_error_full_braking.abs() < 0.01,
+        "{:+.3} %",
+        100.0 * x.mu_est_error_full_braking
+    );
 }

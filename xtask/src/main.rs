@@ -92,7 +92,9 @@ fn fmu(root: &Path) -> Result<(), String> {
             "direct",
         ],
     )?;
-    model_description(root)?;
+    // The package embeds the description generated from the table; the
+    // committed copies are only rewritten by `model-description`, so the
+    // test that compares them with the table can catch drift.
     let target = target_dir(root);
     let lib = target.join("release").join("librunway_friction_fmu.so");
     let binary = std::fs::read(&lib).map_err(|e| format!("read {}: {e}", lib.display()))?;

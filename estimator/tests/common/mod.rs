@@ -137,7 +137,7 @@ pub fn build(c: &Case, cfg: &EstimatorConfig) -> Built {
             flap_rad: c.flap_rad,
             spoiler_fraction: c.spoiler,
             body_rates_radps: Vec3::from_na(omega),
-            height_above_ground_m: ac.geometry.wing_height_on_ground_m,
+            height_above_ground_m: ac.aero_height_on_ground_m(),
         },
     );
     let thrust = thrust_wrench(&ac, &c.thrust_n);

@@ -1,11 +1,17 @@
 //! `runway-mu`: simulate a landing, record its FDR, estimate runway friction.
 
 use clap::{Parser, Subcommand};
-use runway_friction_sim::csv::{write_fdr_csv, write_landing_csv};
-use runway_friction_sim::friction_curves::friction_curves;
-use runway_friction_sim::tyre::Surface;
-use runway_friction_sim::{run_landing, CrosswindProfile, FdrConfig, RunOptions, Scenario};
 use estimator::Aircraft;
+use runway_friction_fmi_master::FmiVersion;
+use runway_friction_sim::cosim::{FmuEstimator, FrictionEstimator};
+use runway_friction_sim::csv::{write_fdr_csv, write_fmu_inputs_csv, write_landing_csv};
+use runway_friction_sim::friction_curves::friction_curves;
+use runway_friction_sim::record::LandingRecorder;
+use runway_friction_sim::tyre::Surface;
+use runway_friction_sim::{
+    estimator_config, run_landing_with, CrosswindProfile, FdrConfig, RunOptions, Scenario,
+};
+use runway_friction_viewer::RunwayInfo;
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -28,7 +34,7 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Simulate one landing, record it, estimate friction, write the results.
-    Land(LandArgs),
+    Land(Box<LandArgs>),
     /// Print the tyre model's braking-COF summary per surface and slip
     /// (the thesis's Figures 7-12 test).
     FrictionCurves {
@@ -84,13 +90,34 @@ struct LandArgs {
     /// Aircraft TOML file (default: the shipped light twin-jet, aircraft/bizjet.toml).
     #[arg(long, value_name = "FILE")]
     aircraft: Option<PathBuf>,
-    /// Scenario TOML file: [runway] length_m, width_m, heading_deg, gradient_percent, elevation_m,
-    /// surface (name or table) and optional [landing] overrides.
+    /// Scenario TOML file: `[runway]` length_m, width_m, heading_deg, gradient_percent, elevation_m,
+    /// surface (name or table) and optional `[landing]` overrides.
     #[arg(long, value_name = "FILE")]
     scenario: Option<PathBuf>,
     /// No progress lines on stderr.
     #[arg(long)]
     quiet: bool,
+    /// Estimator FMU to co-simulate with (default: the one `cargo xtask fmu`
+    /// built, target/fmu/RunwayFriction.fmu, or RunwayFriction-fmi3.fmu with
+    /// --fmi-version 3).
+    #[arg(long, value_name = "FILE")]
+    fmu: Option<PathBuf>,
+    /// FMI version of the FMU: 2 or 3.
+    #[arg(long, value_name = "2|3", default_value_t = 2)]
+    fmi_version: u8,
+    /// Run the estimator library in-process instead of through an FMU.
+    #[arg(long, conflicts_with = "fmu")]
+    in_process: bool,
+    /// Write a Rerun recording (.rrd) of truth vs estimate; open it with `rerun FILE`.
+    #[arg(long, value_name = "FILE")]
+    rrd: Option<PathBuf>,
+    /// Logging rate of the truth in the recording (Hz).
+    #[arg(long, value_name = "HZ", default_value_t = 100.0)]
+    rrd_rate: f64,
+    /// Write the recorder frames as the FMU's inputs (SI, FMU variable names),
+    /// for replaying the landing in another FMI tool.
+    #[arg(long, value_name = "FILE")]
+    fmu_inputs_csv: Option<PathBuf>,
 }
 
 fn land(a: LandArgs) -> Result<(), String> {
@@ -147,25 +174,89 @@ fn land(a: LandArgs) -> Result<(), String> {
         ..RunOptions::default()
     };
     let quiet = a.quiet;
-    let result = run_landing(&aircraft, &scenario, &options, |t| {
-        if !quiet {
-            eprintln!(
-                "runway-mu: t = {:5.1} s, ground speed {:5.1} kt, x = {:6.1} m, mu_true {:.3}",
-                t.time_s,
-                t.ground_speed_mps / runway_friction_sim::wind::KT_TO_MPS,
-                t.position_runway_m.x(),
-                t.mu_true
-            );
-        }
-    })
-    .map_err(|e| e.to_string())?;
-    let write_file = |path: &PathBuf, f: &dyn Fn(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>| {
-        let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let mut w = std::io::BufWriter::new(file);
-        f(&mut w)
-            .and_then(|_| w.flush())
-            .map_err(|e| format!("{}: {e}", path.display()))
+    let version = match a.fmi_version {
+        2 => FmiVersion::Fmi2,
+        3 => FmiVersion::Fmi3,
+        v => return Err(format!("--fmi-version {v}: must be 2 or 3")),
     };
+    if !(a.rrd_rate.is_finite() && a.rrd_rate > 0.0) {
+        return Err(format!("--rrd-rate {}: must be positive", a.rrd_rate));
+    }
+    let est_cfg = estimator_config(&aircraft, &scenario, &options).map_err(|e| e.to_string())?;
+    let mut estimator: Box<dyn FrictionEstimator> = if a.in_process {
+        Box::new(estimator::Estimator::new(aircraft.clone(), est_cfg).map_err(|e| e.to_string())?)
+    } else {
+        let path = a.fmu.clone().unwrap_or_else(|| default_fmu(version));
+        if !path.is_file() {
+            return Err(format!(
+                "FMU {} not found: build it with `cargo xtask fmu`, pass --fmu FILE, or use --in-process",
+                path.display()
+            ));
+        }
+        let aircraft_file = match &a.aircraft {
+            Some(p) => Some(std::path::absolute(p).map_err(|e| format!("{}: {e}", p.display()))?),
+            None => None,
+        };
+        let fmu = FmuEstimator::load(&path, version, &est_cfg, aircraft_file.as_deref(), 0.0)
+            .map_err(|e| format!("loading the estimator FMU: {e}"))?;
+        Box::new(fmu)
+    };
+    if !quiet {
+        eprintln!("runway-mu: estimator: {}", estimator.describe());
+    }
+    let mut recorder = match &a.rrd {
+        Some(p) => Some(
+            LandingRecorder::create(
+                p,
+                &aircraft,
+                RunwayInfo {
+                    length_m: scenario.runway.length_m,
+                    width_m: scenario.runway.width_m,
+                    surface: scenario.runway.surface.name.clone(),
+                },
+                scenario.landing.step_rate_hz,
+                a.rrd_rate,
+            )
+            .map_err(|e| e.to_string())?,
+        ),
+        None => None,
+    };
+    let run = run_landing_with(
+        &aircraft,
+        &scenario,
+        &options,
+        estimator.as_mut(),
+        recorder.as_mut(),
+        |t| {
+            if !quiet {
+                eprintln!(
+                    "runway-mu: t = {:5.1} s, ground speed {:5.1} kt, x = {:6.1} m, mu_true {:.3}",
+                    t.time_s,
+                    t.ground_speed_mps / runway_friction_sim::wind::KT_TO_MPS,
+                    t.position_runway_m.x(),
+                    t.mu_true
+                );
+            }
+        },
+    );
+    // Close the recording whatever happened, so what was logged is readable.
+    let closed = recorder.map(|r| r.finish()).transpose();
+    let result = run.map_err(|e| {
+        let e = e.to_string();
+        match (&a.aircraft, e.starts_with("aircraft ")) {
+            (Some(p), true) => format!("aircraft file {}: {}", p.display(), &e["aircraft ".len()..]),
+            _ => e,
+        }
+    })?;
+    closed.map_err(|e| e.to_string())?;
+    let write_file =
+        |path: &PathBuf, f: &dyn Fn(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>| {
+            let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let mut w = std::io::BufWriter::new(file);
+            f(&mut w)
+                .and_then(|_| w.flush())
+                .map_err(|e| format!("{}: {e}", path.display()))
+        };
     if let Some(p) = &a.csv {
         write_file(p, &|w| {
             write_landing_csv(w, &result.truth, &result.frames, &result.estimates, a.csv_every)
@@ -174,20 +265,56 @@ fn land(a: LandArgs) -> Result<(), String> {
     if let Some(p) = &a.fdr_csv {
         write_file(p, &|w| write_fdr_csv(w, &result.frames))?;
     }
+    if let Some(p) = &a.fmu_inputs_csv {
+        write_file(p, &|w| write_fmu_inputs_csv(w, &result.frames))?;
+    }
     let json = serde_json::to_string_pretty(&result.summary).map_err(|e| e.to_string())?;
     if let Some(p) = &a.json {
         write_file(p, &|w| writeln!(w, "{json}"))?;
     }
     println!("{json}");
+    if !quiet {
+        for (what, p) in [
+            ("summary", &a.json),
+            ("time histories", &a.csv),
+            ("recording", &a.rrd),
+        ] {
+            if let Some(p) = p {
+                eprintln!("runway-mu: {what} written to {}", p.display());
+            }
+        }
+        if let Some(p) = &a.rrd {
+            eprintln!("runway-mu: open the recording with `rerun {}`", p.display());
+        }
+    }
     Ok(())
+}
+
+/// The FMU `cargo xtask fmu` writes: `$CARGO_TARGET_DIR/fmu/` or the
+/// workspace's `target/fmu/`.
+fn default_fmu(version: FmiVersion) -> PathBuf {
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../target")));
+    let file = match version {
+        FmiVersion::Fmi2 => "RunwayFriction.fmu",
+        FmiVersion::Fmi3 => "RunwayFriction-fmi3.fmu",
+    };
+    target.join("fmu").join(file)
 }
 
 fn curves(json: bool) -> Result<(), String> {
     let rows = friction_curves();
     if json {
-        println!("{}", serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?
+        );
     } else {
-        println!("{:<10} {:>5} {:>9} {:>9} {:>9}", "surface", "slip", "mean_mu", "max_mu", "min_mu");
+        println!(
+            "{:<10} {:>5} {:>9} {:>9} {:>9}",
+            "surface", "slip", "mean_mu", "max_mu", "min_mu"
+        );
         for r in &rows {
             println!(
                 "{:<10} {:>5.2} {:>9.5} {:>9.5} {:>9.5}",
@@ -201,7 +328,7 @@ fn curves(json: bool) -> Result<(), String> {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let r = match cli.command {
-        Command::Land(a) => land(a),
+        Command::Land(a) => land(*a),
         Command::FrictionCurves { json } => curves(json),
     };
     match r {

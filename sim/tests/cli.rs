@@ -1,0 +1,141 @@
+//! The `runway-mu` command line: outputs, and errors that name their input
+//! and exit non-zero without a panic.
+
+use std::process::Command;
+
+fn runway_mu(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_runway-mu"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("runway-mu-test-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d.join(name)
+}
+
+#[test]
+fn land_writes_summary_json_and_unit_suffixed_csv() {
+    let csv = tmp("wet.csv");
+    let json = tmp("wet.json");
+    let out = runway_mu(&[
+        "land",
+        "--surface",
+        "wet",
+        "--fdr-rate",
+        "25",
+        "--seed",
+        "5",
+        "--noise",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--csv-every",
+        "20",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("ground speed"),
+        "no progress on stderr"
+    );
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    for key in [
+        "stopping_distance_m",
+        "ground_roll_time_s",
+        "mu_true_mean_ground_roll",
+        "mu_true_mean_full_braking",
+        "mu_est_mean_ground_roll",
+        "mu_est_mean_full_braking",
+        "surface",
+        "seed",
+        "fdr_rate_hz",
+        "braking_action",
+    ] {
+        assert!(!v[key].is_null(), "missing {key}");
+    }
+    assert_eq!(v["surface"], "wet");
+    assert_eq!(v["seed"], 5);
+    assert_eq!(v["fdr_rate_hz"], 25.0);
+    assert_eq!(v["braking_action"]["rwycc"], 5);
+    // stdout carries the same summary.
+    let printed: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(printed, v);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let header = text.lines().next().unwrap();
+    for col in [
+        "time_s",
+        "mu_true",
+        "left_normal_load_n",
+        "fdr_pitch_deg",
+        "fdr_normal_accel_g",
+        "est_mu_longitudinal",
+    ] {
+        assert!(header.split(',').any(|c| c == col), "no column {col}");
+    }
+    assert!(text.lines().count() > 500);
+}
+
+#[test]
+fn friction_curves_json_lists_surface_rows() {
+    let out = runway_mu(&["friction-curves", "--json"]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = v.as_array().unwrap();
+    assert!(rows.len() >= 30);
+    for k in ["surface", "slip", "mean_mu", "max_mu", "min_mu"] {
+        assert!(!rows[0][k].is_null(), "no {k}");
+    }
+    let human = runway_mu(&["friction-curves"]);
+    assert!(String::from_utf8_lossy(&human.stdout).contains("snow-ice"));
+}
+
+fn fails_with(args: &[&str], needle: &str) {
+    let out = runway_mu(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{args:?} succeeded");
+    assert!(err.contains(needle), "{args:?}: stderr {err:?} lacks {needle:?}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn bad_inputs_are_named_and_exit_non_zero() {
+    fails_with(&["land", "--surface", "slush"], "--surface");
+    fails_with(&["land", "--crosswind", "typhoon"], "--crosswind");
+    fails_with(&["land", "--fdr-rate=-1"], "--fdr-rate");
+    fails_with(&["land", "--fdr-rate", "5000"], "--fdr-rate");
+    fails_with(
+        &["land", "--scenario", "/nonexistent/s.toml"],
+        "/nonexistent/s.toml",
+    );
+    fails_with(
+        &["land", "--aircraft", "/nonexistent/a.toml"],
+        "/nonexistent/a.toml",
+    );
+    let bad = tmp("bad.toml");
+    std::fs::write(&bad, "[runway]\nwidth_m = 0.0\n").unwrap();
+    fails_with(&["land", "--scenario", bad.to_str().unwrap()], "runway.width_m");
+    let bad_ac = tmp("bad_ac.toml");
+    let ac = estimator::aircraft::DEFAULT_AIRCRAFT_TOML.replace("mass_kg = 6400.0", "mass_kg = -1.0");
+    std::fs::write(&bad_ac, ac).unwrap();
+    fails_with(&["land", "--aircraft", bad_ac.to_str().unwrap()], "mass.mass_kg");
+}
+
+#[test]
+fn help_explains_flags_with_units() {
+    let out = runway_mu(&["land", "--help"]);
+    let h = String::from_utf8_lossy(&out.stdout);
+    for s in [
+        "--fdr-rate",
+        "hertz",
+        "--scenario",
+        "--crosswind",
+        "kt",
+        "--seed",
+        "--csv",
+    ] {
+        assert!(h.contains(s), "help lacks {s}");
+    }
+}
