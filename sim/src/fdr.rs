@@ -179,6 +179,9 @@ impl Default for FdrConfig {
     }
 }
 
+/// Resolution improvement of [`FdrConfig::high_rate`]: three more bits.
+pub const HIGH_RATE_RESOLUTION_GAIN: f64 = 8.0;
+
 impl FdrConfig {
     /// The Appendix-M-based recorder of the module table, 8 Hz frames.
     pub fn appendix_m() -> Self {
@@ -209,13 +212,22 @@ impl FdrConfig {
         }
     }
 
-    /// A high-rate recorder: every parameter sampled at `rate_hz`, frames at
-    /// `rate_hz`, Appendix-M resolutions kept.
+    /// A high-rate recorder (a quick-access or flight-test recorder): every
+    /// parameter sampled at `rate_hz`, frames at `rate_hz`, and words three
+    /// bits longer than the Appendix M minimum resolutions (pitch 0.0625 deg
+    /// instead of 0.5 deg; a 12-bit attitude word gives 0.088 deg).
+    ///
+    /// Why the finer words: without noise a quantised attitude is a constant
+    /// bias, not noise, and the estimator needs the attitude to put the tyre
+    /// forces into runway axes; a 0.25 deg pitch bias alone is 0.0044 in mu,
+    /// 2 % of a snow-covered runway's. A recorder fast enough to be worth
+    /// 50 Hz records finer words than the regulatory minimum.
     pub fn high_rate(rate_hz: f64) -> Self {
         let mut c = Self::appendix_m();
         c.frame_rate_hz = rate_hz;
         for p in c.params_mut() {
             p.interval_s = 1.0 / rate_hz;
+            p.resolution /= HIGH_RATE_RESOLUTION_GAIN;
         }
         c
     }

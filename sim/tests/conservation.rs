@@ -20,7 +20,7 @@ fn ground_only(surface: Surface, speed_mps: f64, gradient: f64) -> (Aircraft, Sc
     l.initial_ground_speed_mps = speed_mps;
     l.initial_pitch_rad = 0.0;
     l.initial_alpha_rad = 0.0;
-    // Contact points are given at static deflection, 1.85 m below the CG.
+    // Contact points are given at static deflection, 1.50 m below the CG.
     l.initial_cg_height_m = ac.gear.left.contact_m[2] - ac.mass.cg_m[2];
     l.aero_enabled = false;
     l.thrust_enabled = false;
