@@ -212,24 +212,36 @@ fn summary_averages_are_the_truth_phase_means() {
 }
 
 /// A 1 % downhill runway heading 270 deg (a scenario file): gravity along
-/// the runway lengthens the stop, and the estimator, told the gradient,
-/// still recovers the coefficient within 1 %.
+/// the runway takes g sin(0.573 deg) = 0.098 m/s^2 off the braking
+/// deceleration, and the estimator, told the gradient, still recovers the
+/// coefficient within 1 %. (The stopping distance from touchdown is no
+/// measure here: on a falling runway the aircraft floats longer and touches
+/// down slower.)
 #[test]
-fn downhill_runway_from_a_scenario_file_lengthens_the_stop_and_is_estimated() {
-    let text = "[runway]\nheading_deg = 270.0\ngradient_percent = -1.0\nsurface = \"dry\"\n";
-    let sc = Scenario::from_toml_str(text, "downhill.toml", None).unwrap();
+fn downhill_runway_from_a_scenario_file_costs_deceleration_and_is_estimated() {
     let opts = RunOptions {
         fdr: FdrConfig::high_rate(50.0),
-        keep_truth: false,
+        keep_truth: true,
         ..RunOptions::default()
     };
-    let x = run_landing(&Aircraft::default_bizjet(), &sc, &opts, |_| {})
-        .unwrap()
-        .summary;
-    let level = summary("dry");
-    assert!(x.stopping_distance_m > level.stopping_distance_m * 1.01);
+    let run = |text: &str| {
+        let sc = Scenario::from_toml_str(text, "runway.toml", None).unwrap();
+        run_landing(&Aircraft::default_bizjet(), &sc, &opts, |_| {}).unwrap()
+    };
+    let down = run("[runway]\nheading_deg = 270.0\ngradient_percent = -1.0\nsurface = \"dry\"\n");
+    let level = run("[runway]\nheading_deg = 270.0\nsurface = \"dry\"\n");
+    // Mean deceleration over full braking.
+    let decel = |r: &runway_friction_sim::LandingResult| {
+        let fb: Vec<_> = r.truth.iter().filter(|t| t.full_braking).collect();
+        let (a, b) = (fb[0], fb[fb.len() - 1]);
+        (a.ground_speed_mps - b.ground_speed_mps) / (b.time_s - a.time_s)
+    };
+    let loss = decel(&level) - decel(&down);
+    let g_along = 9.80665 * (0.01f64).atan().sin();
+    assert!((loss - g_along).abs() < 0.3 * g_along, "deceleration lost {loss} m/s^2, gravity {g_along}");
+    let x = down.summary;
     // Friction itself hardly changes (normal load cos(0.6 deg)).
-    assert!((x.mu_true_mean_full_braking / level.mu_true_mean_full_braking - 1.0).abs() < 0.01);
+    assert!((x.mu_true_mean_full_braking / level.summary.mu_true_mean_full_braking - 1.0).abs() < 0.01);
     assert!(
         x.mu_est_error_full_braking.abs() < 0.01,
         "{:+.3} %",
