@@ -385,7 +385,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="status" valueReference="82" description="Reasons the estimate is not valid, as bits: 1 warming up, 2 input invalid, 4 airborne, 8 low total load, 16 gear unloaded, 32 low speed, 64 no external aero" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="status" valueReference="82" description="Reasons the estimate is not valid, as bits: 1 warming up, 2 input invalid, 4 airborne, 8 low total load, 16 gear unloaded, 32 low speed, 64 no external aero, 128 a replaced frame in the filter window, 256 frame spacing broke (window restarted)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 84 -->

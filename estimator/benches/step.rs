@@ -23,14 +23,21 @@ fn sample(k: usize) -> FdrSample {
 
 fn bench(c: &mut Criterion) {
     let mut est = Estimator::new(Aircraft::default_bizjet(), EstimatorConfig::default()).unwrap();
-    let samples: Vec<FdrSample> = (0..1024).map(sample).collect();
+    // Frames keep advancing in time (a wrap-around would restart the window).
     let mut k = 0;
+    let mut last = None;
     c.bench_function("estimator_step_window9", |b| {
         b.iter(|| {
-            k = (k + 1) % samples.len();
-            black_box(est.step(black_box(&samples[k])))
+            k += 1;
+            last = Some(est.step(black_box(&sample(k))));
         })
     });
+    let last = last.expect("benchmark ran");
+    assert!(
+        last.valid,
+        "the benchmarked steps must be valid estimates (status {:#x})",
+        last.status
+    );
 }
 
 criterion_group!(benches, bench);

@@ -372,7 +372,7 @@ impl Estimator {
 
     fn value(&self, ch: usize) -> f64 {
         if self.config.smooth_measurements {
-            self.sg.apply(&self.windows[ch]).0
+            self.sg.smooth(&self.windows[ch])
         } else {
             self.sg.centre(&self.windows[ch])
         }

@@ -74,13 +74,16 @@ impl SavitzkyGolay {
         let mut v = 0.0;
         let mut d1 = 0.0;
         let mut d2 = 0.0;
-        for i in 0..self.n {
-            let y = window.get(i);
-            v += self.w0[i] * y;
-            d1 += self.w1[i] * y;
-            d2 += self.w2[i] * y;
+        for (((y, w0), w1), w2) in window.samples().iter().zip(&self.w0).zip(&self.w1).zip(&self.w2) {
+            v += w0 * y;
+            d1 += w1 * y;
+            d2 += w2 * y;
         }
         (v, d1, d2)
+    }
+    /// Smoothed value at the centre only (the derivatives skipped).
+    pub fn smooth(&self, window: &Window) -> f64 {
+        self.w0.iter().zip(window.samples()).map(|(w, y)| w * y).sum()
     }
     /// The centre sample itself: the "delay only" path.
     pub fn centre(&self, window: &Window) -> f64 {
@@ -89,13 +92,19 @@ impl SavitzkyGolay {
 }
 
 /// A fixed-capacity ring buffer of the last `n` samples of one signal.
+///
+/// Every sample is written twice, at `head` and `head + n`, so the window
+/// in time order is the contiguous slice `buf[head..head + n]`: reading it
+/// costs no modulo, which matters because every step reads every channel's
+/// whole window.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Window {
     n: usize,
+    /// Index of the oldest sample (the next one to be overwritten).
     head: usize,
     filled: usize,
     #[serde(with = "serde_arrays")]
-    buf: [f64; MAX_WINDOW],
+    buf: [f64; 2 * MAX_WINDOW],
 }
 
 impl Window {
@@ -104,12 +113,16 @@ impl Window {
             n: n.clamp(1, MAX_WINDOW),
             head: 0,
             filled: 0,
-            buf: [0.0; MAX_WINDOW],
+            buf: [0.0; 2 * MAX_WINDOW],
         }
     }
     pub fn push(&mut self, y: f64) {
         self.buf[self.head] = y;
-        self.head = (self.head + 1) % self.n;
+        self.buf[self.head + self.n] = y;
+        self.head += 1;
+        if self.head == self.n {
+            self.head = 0;
+        }
         self.filled = (self.filled + 1).min(self.n);
     }
     /// Samples held so far (at most the window length).
@@ -124,29 +137,32 @@ impl Window {
     pub fn is_full(&self) -> bool {
         self.filled == self.n
     }
+    /// The window in time order, oldest first.
+    pub fn samples(&self) -> &[f64] {
+        &self.buf[self.head..self.head + self.n]
+    }
     /// Sample `i` of the window, 0 the oldest.
     pub fn get(&self, i: usize) -> f64 {
-        self.buf[(self.head + i) % self.n]
+        self.buf[self.head + i]
     }
     pub fn newest(&self) -> f64 {
-        self.buf[(self.head + self.n - 1) % self.n]
+        self.buf[self.head + self.n - 1]
     }
     pub fn clear(&mut self) {
         self.head = 0;
         self.filled = 0;
-        self.buf = [0.0; MAX_WINDOW];
+        self.buf = [0.0; 2 * MAX_WINDOW];
     }
 }
 
 /// Serde for fixed arrays longer than 32 (serde derives only up to 32).
 mod serde_arrays {
-    use super::MAX_WINDOW;
     use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-    pub fn serialize<S: Serializer>(a: &[f64; MAX_WINDOW], s: S) -> Result<S::Ok, S::Error> {
+    pub fn serialize<S: Serializer, const N: usize>(a: &[f64; N], s: S) -> Result<S::Ok, S::Error> {
         a.as_slice().serialize(s)
     }
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; MAX_WINDOW], D::Error> {
+    pub fn deserialize<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N], D::Error> {
         let v = Vec::<f64>::deserialize(d)?;
         v.try_into()
             .map_err(|_| serde::de::Error::custom("window array has the wrong length"))

@@ -29,16 +29,25 @@ fn bench(c: &mut Criterion) {
         let outputs = handles(Causality::Output);
         // Start values of the ground roll for the inputs it names, 0 otherwise.
         let roll = common::ground_roll_reals(0.0);
-        let mut values: Vec<f64> = inputs
+        // Inputs the ground roll does not name keep their start values
+        // (outside air temperature, pressure altitude, ...): a zero there
+        // would make every frame unusable and time only the FMI calls.
+        let names: Vec<String> = inputs
             .iter()
             .map(|hd| {
-                let name = &fmu
-                    .variables()
+                fmu.variables()
                     .iter()
                     .find(|v| v.value_reference == hd.value_reference())
                     .unwrap()
-                    .name;
-                roll.iter().find(|(n, _)| n == name).map_or(0.0, |(_, v)| *v)
+                    .name
+                    .clone()
+            })
+            .collect();
+        let mut values: Vec<f64> = names
+            .iter()
+            .map(|name| match roll.iter().find(|(n, _)| n == name) {
+                Some((_, v)) => *v,
+                None => fmu.get_real(name).unwrap(),
             })
             .collect();
         let speed = inputs
@@ -66,6 +75,10 @@ fn bench(c: &mut Criterion) {
             })
         });
         assert!(out.iter().all(|x| x.is_finite()));
+        assert!(
+            fmu.get_bool("valid").unwrap(),
+            "the benchmarked frames must be valid estimates"
+        );
     }
     group.finish();
 }

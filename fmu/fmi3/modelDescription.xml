@@ -140,7 +140,7 @@
     <Float64 name="mu_braking" valueReference="79" description="Main-gear braking coefficient: longitudinal friction less nose rolling resistance over main-gear load (0 when not valid)" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="mu_sigma" valueReference="80" description="One-sigma uncertainty of mu_longitudinal (0 when not valid)" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="valid" valueReference="81" description="True when the estimate is valid (status = 0)" causality="output" variability="discrete" initial="calculated"/>
-    <Int32 name="status" valueReference="82" description="Reasons the estimate is not valid, as bits: 1 warming up, 2 input invalid, 4 airborne, 8 low total load, 16 gear unloaded, 32 low speed, 64 no external aero" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="status" valueReference="82" description="Reasons the estimate is not valid, as bits: 1 warming up, 2 input invalid, 4 airborne, 8 low total load, 16 gear unloaded, 32 low speed, 64 no external aero, 128 a replaced frame in the filter window, 256 frame spacing broke (window restarted)" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="estimate_time" valueReference="83" description="Time of the FDR frame the outputs describe: the newest input&apos;s communication point less the filter delay" causality="output" variability="discrete" initial="calculated" unit="s"/>
   </ModelVariables>
   <ModelStructure>

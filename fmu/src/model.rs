@@ -276,6 +276,14 @@ impl Model {
             return s;
         }
         self.state = State::InitializationMode;
+        // Outputs are calculated initial unknowns: what a master reads in
+        // initialization mode is the warming-up estimate, as after it.
+        let t = self.time;
+        self.write_outputs(&Estimate {
+            time_s: t,
+            status: status::WARMING_UP,
+            ..Estimate::default()
+        });
         Status::Ok
     }
 

@@ -481,7 +481,7 @@ pub const VARIABLES: &[Var] = &[
     real(79, "mu_braking", OUT, NONE, NONE, 0.0, "Main-gear braking coefficient: longitudinal friction less nose rolling resistance over main-gear load (0 when not valid)"),
     real(80, "mu_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of mu_longitudinal (0 when not valid)"),
     boolean(81, "valid", OUT, false, "True when the estimate is valid (status = 0)"),
-    integer(82, "status", OUT, 0, "Reasons the estimate is not valid, as bits: 1 warming up, 2 input invalid, 4 airborne, 8 low total load, 16 gear unloaded, 32 low speed, 64 no external aero"),
+    integer(82, "status", OUT, 0, "Reasons the estimate is not valid, as bits: 1 warming up, 2 input invalid, 4 airborne, 8 low total load, 16 gear unloaded, 32 low speed, 64 no external aero, 128 a replaced frame in the filter window, 256 frame spacing broke (window restarted)"),
     real(83, "estimate_time", OUT, S, NONE, 0.0, "Time of the FDR frame the outputs describe: the newest input's communication point less the filter delay"),
 ];
 

@@ -168,3 +168,21 @@ fn aircraft_parameter_starts_are_the_shipped_aircraft_file() {
         );
     }
 }
+
+#[test]
+fn the_documented_variable_table_is_the_generated_one() {
+    let doc = committed(description::DOC_FILE);
+    let generated = description::with_generated_doc_table(&doc).expect("docs/fmu.md has the table markers");
+    assert!(
+        doc == generated,
+        "docs/fmu.md's variable table is out of date ({}); run `cargo xtask model-description`",
+        first_difference(&doc, &generated)
+    );
+    for v in VARIABLES {
+        assert!(
+            doc.contains(&format!("`{}`", v.name)),
+            "docs/fmu.md lacks `{}`",
+            v.name
+        );
+    }
+}

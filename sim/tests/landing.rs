@@ -90,8 +90,18 @@ fn thesis_ground_roll_figures_within_10_percent() {
     let (d, w) = (summary("dry"), summary("wet"));
     let d_err = d.mu_true_mean_ground_roll / 0.37248 - 1.0;
     let w_err = w.mu_true_mean_ground_roll / 0.30115 - 1.0;
-    assert!(d_err.abs() < 0.10, "dry ground roll {} ({:+.1} %)", d.mu_true_mean_ground_roll, 100.0 * d_err);
-    assert!(w_err.abs() < 0.10, "wet ground roll {} ({:+.1} %)", w.mu_true_mean_ground_roll, 100.0 * w_err);
+    assert!(
+        d_err.abs() < 0.10,
+        "dry ground roll {} ({:+.1} %)",
+        d.mu_true_mean_ground_roll,
+        100.0 * d_err
+    );
+    assert!(
+        w_err.abs() < 0.10,
+        "wet ground roll {} ({:+.1} %)",
+        w.mu_true_mean_ground_roll,
+        100.0 * w_err
+    );
 }
 
 /// The thesis's full-braking averages (dry 0.56276, wet 0.42144): a known
@@ -105,8 +115,18 @@ fn thesis_full_braking_figures_known_gap_stays_below_15_percent() {
     let (d, w) = (summary("dry"), summary("wet"));
     let d_err = d.mu_true_mean_full_braking / 0.56276 - 1.0;
     let w_err = w.mu_true_mean_full_braking / 0.42144 - 1.0;
-    assert!(d_err.abs() < 0.15, "dry full braking {} ({:+.1} %)", d.mu_true_mean_full_braking, 100.0 * d_err);
-    assert!(w_err.abs() < 0.15, "wet full braking {} ({:+.1} %)", w.mu_true_mean_full_braking, 100.0 * w_err);
+    assert!(
+        d_err.abs() < 0.15,
+        "dry full braking {} ({:+.1} %)",
+        d.mu_true_mean_full_braking,
+        100.0 * d_err
+    );
+    assert!(
+        w_err.abs() < 0.15,
+        "wet full braking {} ({:+.1} %)",
+        w.mu_true_mean_full_braking,
+        100.0 * w_err
+    );
 }
 
 /// During full braking the antiskid holds the main wheels near the peak of
@@ -238,7 +258,10 @@ fn downhill_runway_from_a_scenario_file_costs_deceleration_and_is_estimated() {
     };
     let loss = decel(&level) - decel(&down);
     let g_along = 9.80665 * (0.01f64).atan().sin();
-    assert!((loss - g_along).abs() < 0.3 * g_along, "deceleration lost {loss} m/s^2, gravity {g_along}");
+    assert!(
+        (loss - g_along).abs() < 0.3 * g_along,
+        "deceleration lost {loss} m/s^2, gravity {g_along}"
+    );
     let x = down.summary;
     // Friction itself hardly changes (normal load cos(0.6 deg)).
     assert!((x.mu_true_mean_full_braking / level.summary.mu_true_mean_full_braking - 1.0).abs() < 0.01);

@@ -8,7 +8,9 @@ use runway_friction_fmi_master::FmiVersion;
 use runway_friction_sim::cosim::FmuEstimator;
 use runway_friction_sim::record::LandingRecorder;
 use runway_friction_sim::tyre::Surface;
-use runway_friction_sim::{estimator_config, run_landing_with, FdrConfig, LandingResult, RunOptions, Scenario};
+use runway_friction_sim::{
+    estimator_config, run_landing_with, FdrConfig, LandingResult, RunOptions, Scenario,
+};
 use runway_friction_viewer::RunwayInfo;
 use std::path::{Path, PathBuf};
 
@@ -23,13 +25,22 @@ pub fn fmu_path(version: FmiVersion) -> PathBuf {
         FmiVersion::Fmi3 => "RunwayFriction-fmi3.fmu",
     };
     let p = dir.join(file);
-    assert!(p.is_file(), "{} not found: run `cargo xtask fmu` first", p.display());
+    assert!(
+        p.is_file(),
+        "{} not found: run `cargo xtask fmu` first",
+        p.display()
+    );
     p
 }
 
 /// One landing on `surface` with the estimator behind the packaged FMU,
 /// optionally recorded to `rrd`.
-pub fn land_through_fmu(surface: &str, fdr: FdrConfig, version: FmiVersion, rrd: Option<&Path>) -> LandingResult {
+pub fn land_through_fmu(
+    surface: &str,
+    fdr: FdrConfig,
+    version: FmiVersion,
+    rrd: Option<&Path>,
+) -> LandingResult {
     let aircraft = Aircraft::default_bizjet();
     let scenario = Scenario::thesis(Surface::builtin(surface).expect("built-in surface"));
     let options = RunOptions {
@@ -46,10 +57,18 @@ pub fn land_through_fmu(surface: &str, fdr: FdrConfig, version: FmiVersion, rrd:
             width_m: scenario.runway.width_m,
             surface: scenario.runway.surface.name.clone(),
         };
-        LandingRecorder::create(p, &aircraft, runway, scenario.landing.step_rate_hz, 100.0).expect("create the recording")
+        LandingRecorder::create(p, &aircraft, runway, scenario.landing.step_rate_hz, 100.0)
+            .expect("create the recording")
     });
-    let result = run_landing_with(&aircraft, &scenario, &options, &mut fmu, recorder.as_mut(), |_| {})
-        .expect("the landing runs");
+    let result = run_landing_with(
+        &aircraft,
+        &scenario,
+        &options,
+        &mut fmu,
+        recorder.as_mut(),
+        |_| {},
+    )
+    .expect("the landing runs");
     if let Some(r) = recorder {
         r.finish().expect("close the recording");
     }

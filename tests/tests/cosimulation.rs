@@ -10,7 +10,11 @@ use runway_friction_viewer::{entity_paths, read_scalar_series};
 fn error_full_braking(surface: &str, fdr: FdrConfig) -> f64 {
     let r = land_through_fmu(surface, fdr, FmiVersion::Fmi2, None);
     let s = &r.summary;
-    assert!(s.valid_estimates > 20, "{surface}: only {} valid estimates", s.valid_estimates);
+    assert!(
+        s.valid_estimates > 20,
+        "{surface}: only {} valid estimates",
+        s.valid_estimates
+    );
     (s.mu_est_mean_full_braking - s.mu_true_mean_full_braking) / s.mu_true_mean_full_braking
 }
 
@@ -49,7 +53,10 @@ fn csv_column(text: &str, time: &str, name: &str) -> Vec<(f64, f64)> {
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().expect("header").split(',').collect();
     let ti = header.iter().position(|h| *h == time).expect("time column");
-    let ci = header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}"));
+    let ci = header
+        .iter()
+        .position(|h| *h == name)
+        .unwrap_or_else(|| panic!("no column {name}"));
     lines
         .filter_map(|l| {
             let cells: Vec<&str> = l.split(',').collect();
@@ -106,7 +113,10 @@ fn the_recording_holds_every_entity_and_the_csv_values_to_the_bit() {
     let mu_true = read_scalar_series(&rrd, "friction/mu_true").unwrap();
     let (td, stop) = (r.summary.touchdown_time_s, r.summary.stop_time_s);
     assert!(mu_true.first().unwrap().0 <= td, "truth starts after touchdown");
-    assert!((mu_true.last().unwrap().0 - stop).abs() < 1e-6, "truth ends before the stop");
+    assert!(
+        (mu_true.last().unwrap().0 - stop).abs() < 1e-6,
+        "truth ends before the stop"
+    );
 
     // Every recorded truth value equals the CSV's at that time, bit for bit.
     let csv_true = csv_column(&csv, "time_s", "mu_true");
@@ -127,7 +137,10 @@ fn the_recording_holds_every_entity_and_the_csv_values_to_the_bit() {
     for ((t, v), e) in mu_est.iter().zip(&valid) {
         assert!((t - e.time_s).abs() < 1e-9);
         assert_eq!(v.to_bits(), e.mu_longitudinal.to_bits());
-        let (_, c) = csv_est.iter().find(|(ct, _)| ct.to_bits() == e.time_s.to_bits()).expect("estimate in the CSV");
+        let (_, c) = csv_est
+            .iter()
+            .find(|(ct, _)| ct.to_bits() == e.time_s.to_bits())
+            .expect("estimate in the CSV");
         assert_eq!(v.to_bits(), c.to_bits(), "CSV estimate at {t}");
     }
 }

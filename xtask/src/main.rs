@@ -46,9 +46,20 @@ fn write_if_changed(path: &Path, text: &str) -> Result<bool, String> {
 }
 
 fn model_description(root: &Path) -> Result<(), String> {
+    let doc_path = root.join(description::DOC_FILE);
+    let doc = std::fs::read_to_string(&doc_path).map_err(|e| format!("read {}: {e}", doc_path.display()))?;
+    let doc = description::with_generated_doc_table(&doc).ok_or_else(|| {
+        format!(
+            "{}: the variable-table markers are missing ({} ... {})",
+            doc_path.display(),
+            description::DOC_TABLE_BEGIN,
+            description::DOC_TABLE_END
+        )
+    })?;
     for (rel, text) in [
         (description::FMI2_COMMITTED, description::fmi2()),
         (description::FMI3_COMMITTED, description::fmi3()),
+        (description::DOC_FILE, doc),
     ] {
         let path = root.join(rel);
         let changed = write_if_changed(&path, &text)?;
