@@ -144,3 +144,52 @@ fn the_recording_holds_every_entity_and_the_csv_values_to_the_bit() {
         assert_eq!(v.to_bits(), c.to_bits(), "CSV estimate at {t}");
     }
 }
+
+#[test]
+fn an_fmu_error_stops_the_run_with_the_fmus_message_and_the_recording_stays_readable() {
+    use estimator::Aircraft;
+    use integration_tests::fmu_path;
+    use runway_friction_sim::cosim::FmuEstimator;
+    use runway_friction_sim::record::LandingRecorder;
+    use runway_friction_sim::tyre::Surface;
+    use runway_friction_sim::{estimator_config, run_landing_with, RunOptions, Scenario, SimError};
+    use runway_friction_viewer::RunwayInfo;
+
+    // The FMU is set up for 0.25 s frames while the recorder frames at
+    // 0.125 s: the first doStep (t = 0, h = 0.25) passes, the second frame
+    // (t = 0.125) is not where the FMU's time is, so the FMU fails the step
+    // mid-run, and the landing stops with it.
+    let aircraft = Aircraft::default_bizjet();
+    let scenario = Scenario::thesis(Surface::wet());
+    let options = RunOptions::default();
+    let mut cfg = estimator_config(&aircraft, &scenario, &options).unwrap();
+    cfg.sample_interval_s = 0.25;
+    let mut fmu = FmuEstimator::load(&fmu_path(FmiVersion::Fmi2), FmiVersion::Fmi2, &cfg, None, 0.0).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let rrd = dir.path().join("failed.rrd");
+    let runway = RunwayInfo {
+        length_m: scenario.runway.length_m,
+        width_m: scenario.runway.width_m,
+        surface: "wet".into(),
+    };
+    let mut recorder = LandingRecorder::create(&rrd, &aircraft, runway, 1000.0, 100.0).unwrap();
+    let err = run_landing_with(
+        &aircraft,
+        &scenario,
+        &options,
+        &mut fmu,
+        Some(&mut recorder),
+        |_| {},
+    )
+    .expect_err("the FMU rejects the second step");
+    recorder.finish().unwrap();
+    assert!(matches!(err, SimError::Fmu(_)), "{err:?}");
+    let text = err.to_string();
+    assert!(
+        text.contains("fmi2DoStep") && text.contains("currentCommunicationPoint 0.125"),
+        "{text}"
+    );
+    // What was logged before the error is in a readable file.
+    let mu_true = read_scalar_series(&rrd, "friction/mu_true").unwrap();
+    assert!(!mu_true.is_empty());
+}

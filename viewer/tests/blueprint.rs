@@ -11,7 +11,8 @@ use runway_friction_viewer::{AircraftShape, LandingRecording, RunwayInfo};
 
 #[test]
 fn blueprint_is_in_the_file_and_activated() {
-    let dir = std::env::temp_dir().join(format!("runway-friction-viewer-bp-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("runway-friction-viewer-bp-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("bp.rrd");
     let rec = LandingRecording::create(

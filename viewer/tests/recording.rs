@@ -16,7 +16,8 @@ const FDR_DT_S: f64 = 0.125;
 const FDR_T0_S: f64 = 0.01;
 
 fn tmp_path(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("runway-friction-viewer-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("runway-friction-viewer-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     dir.join(name)
 }
