@@ -145,16 +145,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     st(guarded(c, "fmi2SetDebugLogging", |i| {
-        if let Err(s) = i.model.require(
-            "fmi2SetDebugLogging",
-            &[
-                State::Instantiated,
-                State::InitializationMode,
-                State::StepMode,
-                State::Terminated,
-                State::Error,
-            ],
-        ) {
+        if let Err(s) = i.model.require("fmi2SetDebugLogging", State::LIVE) {
             return s;
         }
         if unsafe { slice(categories, nCategories) }.is_none() {

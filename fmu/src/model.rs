@@ -37,6 +37,16 @@ pub enum State {
 }
 
 impl State {
+    /// Every state but Fatal: where reset, debug logging and the FMU-state
+    /// functions are allowed.
+    pub const LIVE: &'static [State] = &[
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepMode,
+        State::Terminated,
+        State::Error,
+    ];
+
     pub fn name(self) -> &'static str {
         match self {
             State::Instantiated => "Instantiated",
@@ -324,16 +334,7 @@ impl Model {
     /// Back to the freshly instantiated state (name, logger, resources and
     /// debug logging stay).
     pub fn reset(&mut self, call: &str) -> Status {
-        if let Err(s) = self.require(
-            call,
-            &[
-                State::Instantiated,
-                State::InitializationMode,
-                State::StepMode,
-                State::Terminated,
-                State::Error,
-            ],
-        ) {
+        if let Err(s) = self.require(call, State::LIVE) {
             return s;
         }
         self.state = State::Instantiated;
@@ -703,16 +704,8 @@ impl Model {
 
     // ---- FMU state -------------------------------------------------------------
 
-    const STATE_STATES: &'static [State] = &[
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepMode,
-        State::Terminated,
-        State::Error,
-    ];
-
     pub fn snapshot(&mut self, call: &str) -> Result<Snapshot, Status> {
-        self.require(call, Self::STATE_STATES)?;
+        self.require(call, State::LIVE)?;
         Ok(Snapshot {
             guid: vars::GUID.to_string(),
             state: self.state,
@@ -725,7 +718,7 @@ impl Model {
 
     /// Overwrite `target` in place (the FMI "update an existing state" case).
     pub fn snapshot_into(&mut self, call: &str, target: &mut Snapshot) -> Status {
-        if let Err(s) = self.require(call, Self::STATE_STATES) {
+        if let Err(s) = self.require(call, State::LIVE) {
             return s;
         }
         target.guid.clear();
@@ -739,7 +732,7 @@ impl Model {
     }
 
     pub fn restore(&mut self, call: &str, s: &Snapshot) -> Status {
-        if let Err(st) = self.require(call, Self::STATE_STATES) {
+        if let Err(st) = self.require(call, State::LIVE) {
             return st;
         }
         if s.guid != vars::GUID {
@@ -760,6 +753,6 @@ impl Model {
     }
 
     pub fn check_state_call(&mut self, call: &str) -> Result<(), Status> {
-        self.require(call, Self::STATE_STATES)
+        self.require(call, State::LIVE)
     }
 }

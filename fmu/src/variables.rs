@@ -500,7 +500,8 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
 
 // ---- GUID / instantiation token ------------------------------------------
 
-/// Bump when the model's behaviour changes without a table change.
+/// Bump when the model's behaviour or its saved-state layout changes without
+/// a change to the table or the shipped aircraft file (both are hashed).
 pub const MODEL_REVISION: &str = "runway-friction-fmu model 1";
 
 const fn fnv1a(mut h: u64, bytes: &[u8]) -> u64 {
@@ -523,10 +524,25 @@ const fn hash_table(seed: u64) -> u64 {
         h = fnv1a(h, v.ty.fmi2_name().as_bytes());
         h = fnv1a(h, v.causality.name().as_bytes());
         h = fnv1a(h, v.variability.name().as_bytes());
+        if let Some(u) = v.unit {
+            h = fnv1a(h, u.as_bytes());
+        }
+        if let Some(init) = v.initial {
+            h = fnv1a(h, init.name().as_bytes());
+        }
+        h = match v.start {
+            Start::None => h,
+            Start::Real(x) => fnv1a(h, &x.to_bits().to_le_bytes()),
+            Start::Integer(x) => fnv1a(h, &x.to_le_bytes()),
+            Start::Boolean(b) => fnv1a(h, &[b as u8]),
+            Start::String(t) => fnv1a(h, t.as_bytes()),
+        };
         h = fnv1a(h, b";");
         i += 1;
     }
-    h
+    // The shipped aircraft is part of the model: a description and a binary
+    // built from different aircraft files must not pass for each other.
+    fnv1a(h, estimator::aircraft::DEFAULT_AIRCRAFT_TOML.as_bytes())
 }
 
 const fn guid_bytes() -> [u8; 38] {
