@@ -358,6 +358,18 @@ impl Model {
         } else {
             match &self.resource_dir {
                 Some(dir) => dir.join(path),
+                // The shipped default is compiled in as well: a host that
+                // gives no resource location still gets it.
+                None if matches!(
+                    vars::by_vr(vr::AIRCRAFT_FILE).map(|v| v.start),
+                    Some(vars::Start::String(s)) if s == file
+                ) =>
+                {
+                    self.debug(&format!(
+                        "no resource location: using the built-in copy of `{file}`"
+                    ));
+                    return Ok(Aircraft::default_bizjet());
+                }
                 None => {
                     return Err(format!(
                         "aircraft_file `{file}` is relative but the host gave no resource location to resolve it against"

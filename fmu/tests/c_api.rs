@@ -557,3 +557,29 @@ fn fmi3_matches_fmi2_and_enforces_the_state_machine() {
         assert_eq!(fmi3GetNumberOfContinuousStates(f3.i, &mut n), fmi3Error);
     }
 }
+
+#[test]
+fn without_a_resource_location_the_default_aircraft_is_the_built_in_copy() {
+    let (fmu, log) = Fmu2::try_new_in(runway_friction_fmu::GUID, std::ptr::null());
+    let mut fmu = fmu.unwrap_or_else(|| panic!("instantiate: {:?}", log.lock().unwrap()));
+    fmu.init();
+    // A relative file other than the default still needs a resource location.
+    let (other, _) = Fmu2::try_new_in(runway_friction_fmu::GUID, std::ptr::null());
+    let other = other.unwrap();
+    let name = std::ffi::CString::new("other.toml").unwrap();
+    let vr = [runway_friction_fmu::variables::vr::AIRCRAFT_FILE];
+    unsafe {
+        assert_eq!(
+            fmi2SetString(other.c, vr.as_ptr(), 1, [name.as_ptr()].as_ptr()),
+            fmi2OK
+        );
+        assert_eq!(fmi2SetupExperiment(other.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(other.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(other.c), fmi2Error);
+    }
+    assert!(
+        other.last_message().contains("no resource location"),
+        "{}",
+        other.last_message()
+    );
+}

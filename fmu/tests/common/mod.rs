@@ -67,6 +67,12 @@ unsafe impl Send for Fmu2 {}
 
 impl Fmu2 {
     pub fn try_new(guid: &str) -> (Option<Self>, Box<Log>) {
+        let res = resources_uri();
+        Self::try_new_in(guid, res.as_ptr())
+    }
+
+    /// Instantiate with `resources` as fmuResourceLocation (may be null).
+    pub fn try_new_in(guid: &str, resources: *const std::ffi::c_char) -> (Option<Self>, Box<Log>) {
         let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
         let callbacks = Box::new(fmi2CallbackFunctions {
             // SAFETY: see logger2.
@@ -80,13 +86,12 @@ impl Fmu2 {
         });
         let name = CString::new("test").unwrap();
         let guid = CString::new(guid).unwrap();
-        let res = resources_uri();
         let c = unsafe {
             fmi2Instantiate(
                 name.as_ptr(),
                 fmi2CoSimulation,
                 guid.as_ptr(),
-                res.as_ptr(),
+                resources,
                 &*callbacks,
                 0,
                 0,
