@@ -206,6 +206,15 @@ pub struct Uncertainty {
     pub thrust_fraction: f64,
     /// Fractional error of mass.
     pub mass_fraction: f64,
+    /// Attitude (pitch) error relative to the runway, which rotates the tyre
+    /// force between the runway plane and its normal.
+    #[serde(default = "default_attitude_rad")]
+    pub attitude_rad: f64,
+}
+
+/// The Appendix M 0.5 deg pitch resolution as uniform quantisation noise.
+fn default_attitude_rad() -> f64 {
+    0.5f64.to_radians() / 12f64.sqrt()
 }
 
 impl Default for Uncertainty {
@@ -215,6 +224,7 @@ impl Default for Uncertainty {
             aero_force_fraction: 0.05,
             thrust_fraction: 0.02,
             mass_fraction: 0.01,
+            attitude_rad: default_attitude_rad(),
         }
     }
 }
@@ -600,6 +610,7 @@ impl Aircraft {
         non_negative!(u.aero_force_fraction, "uncertainty.aero_force_fraction");
         non_negative!(u.thrust_fraction, "uncertainty.thrust_fraction");
         non_negative!(u.mass_fraction, "uncertainty.mass_fraction");
+        non_negative!(u.attitude_rad, "uncertainty.attitude_rad");
         Ok(())
     }
 }

@@ -423,6 +423,43 @@ impl Estimator {
         (att, Vec3::new(p, q, r), Vec3::new(pd, qd, rd))
     }
 
+    /// One-sigma uncertainty of mu = X / N by first-order propagation,
+    /// each error source entering X and N together (with `X` the retarding
+    /// tyre force and `N` the normal load, `dmu = (dX - mu dN) / N`):
+    /// - accelerometer noise, reduced by the smoothing window, enters X and N
+    ///   through independent axes;
+    /// - a mass error scales `m f`: `dX = -m fx dm/m`, `dN = m fz dm/m`,
+    ///   which largely cancels in the ratio;
+    /// - an aerodynamic-model error scales lift and drag together (one
+    ///   dynamic-pressure-like factor), a thrust error scales the thrust;
+    /// - an attitude error rotates the tyre force between the runway-plane
+    ///   and normal axes: `dmu = (1 + mu^2) dtheta`.
+    fn mu_sigma(
+        &self,
+        mu: f64,
+        mass_kg: f64,
+        f_cg: Vec3<Body>,
+        aero: &Wrench,
+        thrust: &Wrench,
+        total_n: f64,
+    ) -> f64 {
+        let u = &self.aircraft.uncertainty;
+        let noise_gain = if self.config.smooth_measurements {
+            self.sg.noise_gain()
+        } else {
+            1.0
+        };
+        let sig_acc = mass_kg * u.specific_force_mps2 * noise_gain;
+        // Retarding force X = -(m fx - Ax - Tx); normal N = -(m fz - Az - Tz).
+        let along = |dfx: f64, dfz: f64| (-dfx - mu * -dfz) / total_n;
+        let acc = (sig_acc / total_n).hypot(mu * sig_acc / total_n);
+        let mass = along(mass_kg * f_cg.x(), mass_kg * f_cg.z()) * u.mass_fraction;
+        let aero_t = along(-aero.force_n.x(), -aero.force_n.z()) * u.aero_force_fraction;
+        let thrust_t = along(-thrust.force_n.x(), -thrust.force_n.z()) * u.thrust_fraction;
+        let attitude = (1.0 + mu * mu) * u.attitude_rad;
+        (acc * acc + mass * mass + aero_t * aero_t + thrust_t * thrust_t + attitude * attitude).sqrt()
+    }
+
     fn evaluate(&self) -> Estimate {
         let ac = &self.aircraft;
         let time_s = self.centre(TIME);
@@ -556,19 +593,12 @@ impl Estimator {
         }
         let valid = status_bits == 0;
 
-        // First-order, uncorrelated uncertainty of mu_longitudinal.
-        let u = &ac.uncertainty;
-        let sig_f = mass_kg * u.specific_force_mps2;
-        let comp = |m_f: f64, a: f64, t: f64| {
-            (sig_f.powi(2)
-                + (m_f * u.mass_fraction).powi(2)
-                + (a * u.aero_force_fraction).powi(2)
-                + (t * u.thrust_fraction).powi(2))
-            .sqrt()
-        };
-        let sig_x = comp(mass_kg * f_cg.x(), aero.force_n.x(), thrust.force_n.x());
-        let sig_z = comp(mass_kg * f_cg.z(), aero.force_n.z(), thrust.force_n.z());
         let mu = if valid { long / total_n } else { 0.0 };
+        let mu_sigma = if valid {
+            self.mu_sigma(mu, mass_kg, f_cg, &aero, &thrust, total_n)
+        } else {
+            0.0
+        };
 
         let (tyre_force, tyre_moment) = if finite {
             (tyre_force, tyre_moment)
@@ -590,11 +620,7 @@ impl Estimator {
             mu_longitudinal: mu,
             mu_lateral: if valid { lat / total_n } else { 0.0 },
             mu_braking: if valid { (long - nose_rr) / main_n } else { 0.0 },
-            mu_longitudinal_sigma: if valid {
-                (sig_x.powi(2) + (mu * sig_z).powi(2)).sqrt() / total_n
-            } else {
-                0.0
-            },
+            mu_longitudinal_sigma: mu_sigma,
             tyre_force_body_n: tyre_force,
             tyre_moment_body_n_m: tyre_moment,
             body_rates_radps: if finite { omega } else { Vec3::zero() },

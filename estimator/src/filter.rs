@@ -81,6 +81,11 @@ impl SavitzkyGolay {
         }
         (v, d1, d2)
     }
+    /// Standard deviation of the smoothed value relative to that of white
+    /// noise on the input: `sqrt(sum w0^2)`.
+    pub fn noise_gain(&self) -> f64 {
+        self.w0[..self.n].iter().map(|w| w * w).sum::<f64>().sqrt()
+    }
     /// Smoothed value at the centre only (the derivatives skipped).
     pub fn smooth(&self, window: &Window) -> f64 {
         self.w0.iter().zip(window.samples()).map(|(w, y)| w * y).sum()

@@ -72,6 +72,22 @@ fn deceleration_is_positive_friction_and_loads_the_nose() {
 }
 
 #[test]
+fn mu_uncertainty_combines_smoothed_accelerometer_noise_and_attitude() {
+    // Same braking case (mu = 0.305915, N = W = 62 762.56 N, no aero, no
+    // thrust). Accelerometer 0.01132 m/s^2 through the 9-frame window:
+    // gain sqrt(sum w0^2) = sqrt(0.255411) = 0.505382, so 6400 * 0.01132 *
+    // 0.505382 / 62 762.56 * sqrt(1 + mu^2) = 6.1006e-4. The mass error
+    // cancels exactly here (m fx = -mu m fz). Attitude 0.00252 rad:
+    // (1 + mu^2) * 0.00252 = 2.7558e-3. Together 2.8225e-3.
+    let e = settle(still(-3.0, 0.0, 0.0), EstimatorConfig::default());
+    assert!(
+        (e.mu_longitudinal_sigma - 2.822_548e-3).abs() < 1e-8,
+        "{}",
+        e.mu_longitudinal_sigma
+    );
+}
+
+#[test]
 fn rightward_tyre_force_is_positive_lateral_friction() {
     // fy = +0.5 m/s^2 with no aero: tyres push right with 3 200 N,
     // mu_lateral = 3 200 / 62 762.56 = 0.050986.
