@@ -104,7 +104,8 @@ pub struct Estimate {
     /// Main-gear braking coefficient: longitudinal friction less the unbraked
     /// nose wheel's rolling resistance, over the main-gear normal load.
     pub mu_braking: f64,
-    /// One-sigma uncertainty of `mu_longitudinal` (first order, uncorrelated).
+    /// One-sigma uncertainty of `mu_longitudinal` (first-order propagation of
+    /// the aircraft file's `uncertainty` figures; see `Estimator::mu_sigma`).
     pub mu_longitudinal_sigma: f64,
     /// Tyre force and moment about the CG (the equilibrium's right-hand side).
     pub tyre_force_body_n: Vec3<Body>,
