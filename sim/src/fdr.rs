@@ -151,7 +151,7 @@ pub struct FdrConfig {
     pub seed: u64,
     /// Record radio height of the aerodynamic reference point (not in the
     /// thesis's FDR list; off by default, so the estimator falls back to the
-    /// aircraft file's on-ground wing height).
+    /// on-ground height the aircraft's gear geometry gives).
     pub record_aero_height: bool,
     pub long_accel: ParamSpec,
     pub lat_accel: ParamSpec,

@@ -65,7 +65,7 @@ struct LandArgs {
     #[arg(long)]
     exact: bool,
     /// Record the radio height of the aerodynamic reference point (for ground effect); by default
-    /// the estimator uses the aircraft file's on-ground wing height.
+    /// the estimator uses the on-ground height its gear geometry gives.
     #[arg(long)]
     record_height: bool,
     /// Seed (integer) of the FDR noise and the crosswind gusts.
