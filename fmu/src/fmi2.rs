@@ -19,7 +19,7 @@
 )]
 
 use crate::instance::{
-    c_message, c_str, guarded, path_from_file_uri, slice, slice_mut, Instance, SavedState,
+    c_message, c_str, guarded, path_from_file_uri, saved_state, slice, slice_mut, Instance,
 };
 use crate::model::{Logger, Model, Snapshot, State, Status};
 use crate::variables::GUID;
@@ -425,67 +425,31 @@ pub unsafe extern "C" fn fmi2SetString(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    st(guarded(c, "fmi2GetFMUstate", |i| {
-        if FMUstate.is_null() {
-            return i.model.error("fmi2GetFMUstate: FMUstate is NULL");
-        }
-        // SAFETY: non-null out pointer.
-        let existing = unsafe { *FMUstate };
-        if existing.is_null() {
-            match i.model.snapshot("fmi2GetFMUstate") {
-                Ok(snapshot) => {
-                    unsafe { *FMUstate = Box::into_raw(Box::new(SavedState { snapshot })) as fmi2FMUstate };
-                    Status::Ok
-                }
-                Err(s) => s,
-            }
-        } else {
-            // SAFETY: a state this library allocated, updated in place.
-            let saved = unsafe { &mut *(existing as *mut SavedState) };
-            i.model.snapshot_into("fmi2GetFMUstate", &mut saved.snapshot)
-        }
+    // SAFETY: the host passes its state pointer per the standard.
+    st(guarded(c, "fmi2GetFMUstate", |i| unsafe {
+        saved_state::get(i, "fmi2GetFMUstate", "FMUstate", FMUstate)
     }))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    st(guarded(c, "fmi2SetFMUstate", |i| {
-        if FMUstate.is_null() {
-            return i.model.error_keep_state("fmi2SetFMUstate: FMUstate is NULL");
-        }
-        // SAFETY: a state this library allocated.
-        let saved = unsafe { &*(FMUstate as *const SavedState) };
-        i.model.restore("fmi2SetFMUstate", &saved.snapshot)
+    // SAFETY: the host passes a state this library allocated, or null.
+    st(guarded(c, "fmi2SetFMUstate", |i| unsafe {
+        saved_state::set(i, "fmi2SetFMUstate", "FMUstate", FMUstate)
     }))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    st(guarded(c, "fmi2FreeFMUstate", |i| {
-        if FMUstate.is_null() {
-            return i.model.error_keep_state("fmi2FreeFMUstate: FMUstate is NULL");
-        }
-        let p = unsafe { *FMUstate };
-        if !p.is_null() {
-            // SAFETY: a state this library allocated, freed once.
-            drop(unsafe { Box::from_raw(p as *mut SavedState) });
-            unsafe { *FMUstate = null_mut() };
-        }
-        Status::Ok
+    // SAFETY: the host passes its state pointer per the standard.
+    st(guarded(c, "fmi2FreeFMUstate", |i| unsafe {
+        saved_state::free(i, "fmi2FreeFMUstate", "FMUstate", FMUstate)
     }))
 }
 
 fn serialize(i: &mut Instance, call: &str, state: fmi2FMUstate) -> Result<Vec<u8>, Status> {
-    i.model.check_state_call(call)?;
-    if state.is_null() {
-        return Err(i.model.error_keep_state(&format!("{call}: FMUstate is NULL")));
-    }
-    // SAFETY: a state this library allocated.
-    let saved = unsafe { &*(state as *const SavedState) };
-    saved
-        .snapshot
-        .to_bytes()
-        .map_err(|e| i.model.error_keep_state(&format!("{call}: {e}")))
+    // SAFETY: the host passes a state this library allocated, or null.
+    unsafe { saved_state::serialize(i, call, "FMUstate", state) }
 }
 
 #[no_mangle]
@@ -561,13 +525,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         };
         match Snapshot::from_bytes(bytes) {
             Ok(snapshot) => {
-                let existing = unsafe { *FMUstate };
-                if existing.is_null() {
-                    unsafe { *FMUstate = Box::into_raw(Box::new(SavedState { snapshot })) as fmi2FMUstate };
-                } else {
-                    // SAFETY: a state this library allocated.
-                    unsafe { (*(existing as *mut SavedState)).snapshot = snapshot };
-                }
+                // SAFETY: non-null (checked above), null or ours.
+                unsafe { saved_state::store(FMUstate, snapshot) };
                 Status::Ok
             }
             Err(e) => i.model.error_keep_state(&format!("fmi2DeSerializeFMUstate: {e}")),

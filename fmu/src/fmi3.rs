@@ -21,7 +21,7 @@
     clippy::too_many_arguments
 )]
 
-use crate::instance::{c_message, c_str, guarded, slice, slice_mut, Instance, SavedState};
+use crate::instance::{c_message, c_str, guarded, saved_state, slice, slice_mut, Instance};
 use crate::model::{Logger, Model, Snapshot, State, Status};
 use crate::variables::{self as vars, GUID};
 use std::ffi::{c_char, c_int, c_void};
@@ -587,63 +587,31 @@ pub unsafe extern "C" fn fmi3SetClock(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
-    st(guarded(instance, "fmi3GetFMUState", |i| {
-        if FMUState.is_null() {
-            return i.model.error("fmi3GetFMUState: FMUState is NULL");
-        }
-        let existing = unsafe { *FMUState };
-        if existing.is_null() {
-            match i.model.snapshot("fmi3GetFMUState") {
-                Ok(snapshot) => {
-                    unsafe { *FMUState = Box::into_raw(Box::new(SavedState { snapshot })) as fmi3FMUState };
-                    Status::Ok
-                }
-                Err(s) => s,
-            }
-        } else {
-            // SAFETY: a state this library allocated, updated in place.
-            let saved = unsafe { &mut *(existing as *mut SavedState) };
-            i.model.snapshot_into("fmi3GetFMUState", &mut saved.snapshot)
-        }
+    // SAFETY: the host passes its state pointer per the standard.
+    st(guarded(instance, "fmi3GetFMUState", |i| unsafe {
+        saved_state::get(i, "fmi3GetFMUState", "FMUState", FMUState)
     }))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
-    st(guarded(instance, "fmi3SetFMUState", |i| {
-        if FMUState.is_null() {
-            return i.model.error_keep_state("fmi3SetFMUState: FMUState is NULL");
-        }
-        let saved = unsafe { &*(FMUState as *const SavedState) };
-        i.model.restore("fmi3SetFMUState", &saved.snapshot)
+    // SAFETY: the host passes a state this library allocated, or null.
+    st(guarded(instance, "fmi3SetFMUState", |i| unsafe {
+        saved_state::set(i, "fmi3SetFMUState", "FMUState", FMUState)
     }))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
-    st(guarded(instance, "fmi3FreeFMUState", |i| {
-        if FMUState.is_null() {
-            return i.model.error_keep_state("fmi3FreeFMUState: FMUState is NULL");
-        }
-        let p = unsafe { *FMUState };
-        if !p.is_null() {
-            drop(unsafe { Box::from_raw(p as *mut SavedState) });
-            unsafe { *FMUState = null_mut() };
-        }
-        Status::Ok
+    // SAFETY: the host passes its state pointer per the standard.
+    st(guarded(instance, "fmi3FreeFMUState", |i| unsafe {
+        saved_state::free(i, "fmi3FreeFMUState", "FMUState", FMUState)
     }))
 }
 
 fn serialize(i: &mut Instance, call: &str, state: fmi3FMUState) -> Result<Vec<u8>, Status> {
-    i.model.check_state_call(call)?;
-    if state.is_null() {
-        return Err(i.model.error_keep_state(&format!("{call}: FMUState is NULL")));
-    }
-    let saved = unsafe { &*(state as *const SavedState) };
-    saved
-        .snapshot
-        .to_bytes()
-        .map_err(|e| i.model.error_keep_state(&format!("{call}: {e}")))
+    // SAFETY: the host passes a state this library allocated, or null.
+    unsafe { saved_state::serialize(i, call, "FMUState", state) }
 }
 
 #[no_mangle]
@@ -719,12 +687,8 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
         };
         match Snapshot::from_bytes(bytes) {
             Ok(snapshot) => {
-                let existing = unsafe { *FMUState };
-                if existing.is_null() {
-                    unsafe { *FMUState = Box::into_raw(Box::new(SavedState { snapshot })) as fmi3FMUState };
-                } else {
-                    unsafe { (*(existing as *mut SavedState)).snapshot = snapshot };
-                }
+                // SAFETY: non-null (checked above), null or ours.
+                unsafe { saved_state::store(FMUState, snapshot) };
                 Status::Ok
             }
             Err(e) => i.model.error_keep_state(&format!("fmi3DeserializeFMUState: {e}")),

@@ -31,6 +31,104 @@ pub struct SavedState {
     pub snapshot: Snapshot,
 }
 
+/// The FMU-state entry points of both FMI versions, whose opaque state types
+/// are both `void*`; `arg` is the version's parameter name for messages.
+pub mod saved_state {
+    use super::{Instance, SavedState, Snapshot, Status};
+    use std::ffi::c_void;
+    use std::ptr::null_mut;
+
+    /// Into `*out`: allocates a state when it is null, else updates it in place.
+    ///
+    /// # Safety
+    /// `out` is null or points to null or to a state this library allocated.
+    pub unsafe fn get(i: &mut Instance, call: &str, arg: &str, out: *mut *mut c_void) -> Status {
+        if out.is_null() {
+            return i.model.error(&format!("{call}: {arg} is NULL"));
+        }
+        // SAFETY: non-null out pointer (caller contract).
+        let existing = unsafe { *out };
+        if existing.is_null() {
+            match i.model.snapshot(call) {
+                Ok(snapshot) => {
+                    // SAFETY: as above; the box is freed by `free`.
+                    unsafe { *out = Box::into_raw(Box::new(SavedState { snapshot })) as *mut c_void };
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
+        } else {
+            // SAFETY: a state this library allocated (caller contract).
+            let saved = unsafe { &mut *(existing as *mut SavedState) };
+            i.model.snapshot_into(call, &mut saved.snapshot)
+        }
+    }
+
+    /// # Safety
+    /// `state` is null or a state this library allocated.
+    pub unsafe fn set(i: &mut Instance, call: &str, arg: &str, state: *mut c_void) -> Status {
+        if state.is_null() {
+            return i.model.error_keep_state(&format!("{call}: {arg} is NULL"));
+        }
+        // SAFETY: a state this library allocated (caller contract).
+        let saved = unsafe { &*(state as *const SavedState) };
+        i.model.restore(call, &saved.snapshot)
+    }
+
+    /// # Safety
+    /// `state` is null or points to null or to a state this library allocated.
+    pub unsafe fn free(i: &mut Instance, call: &str, arg: &str, state: *mut *mut c_void) -> Status {
+        if state.is_null() {
+            return i.model.error_keep_state(&format!("{call}: {arg} is NULL"));
+        }
+        // SAFETY: non-null pointer (caller contract).
+        let p = unsafe { *state };
+        if !p.is_null() {
+            // SAFETY: a state this library allocated, freed once and nulled.
+            drop(unsafe { Box::from_raw(p as *mut SavedState) });
+            unsafe { *state = null_mut() };
+        }
+        Status::Ok
+    }
+
+    /// The serialized bytes of `state`.
+    ///
+    /// # Safety
+    /// `state` is null or a state this library allocated.
+    pub unsafe fn serialize(
+        i: &mut Instance,
+        call: &str,
+        arg: &str,
+        state: *mut c_void,
+    ) -> Result<Vec<u8>, Status> {
+        i.model.check_state_call(call)?;
+        if state.is_null() {
+            return Err(i.model.error_keep_state(&format!("{call}: {arg} is NULL")));
+        }
+        // SAFETY: a state this library allocated (caller contract).
+        let saved = unsafe { &*(state as *const SavedState) };
+        saved
+            .snapshot
+            .to_bytes()
+            .map_err(|e| i.model.error_keep_state(&format!("{call}: {e}")))
+    }
+
+    /// Store a deserialized snapshot into `*out` (allocating when null).
+    ///
+    /// # Safety
+    /// `out` is non-null and points to null or to a state this library allocated.
+    pub unsafe fn store(out: *mut *mut c_void, snapshot: Snapshot) {
+        // SAFETY: caller contract.
+        let existing = unsafe { *out };
+        if existing.is_null() {
+            unsafe { *out = Box::into_raw(Box::new(SavedState { snapshot })) as *mut c_void };
+        } else {
+            // SAFETY: a state this library allocated.
+            unsafe { (*(existing as *mut SavedState)).snapshot = snapshot };
+        }
+    }
+}
+
 pub fn panic_message(p: &(dyn Any + Send)) -> String {
     if let Some(s) = p.downcast_ref::<&str>() {
         (*s).to_string()
