@@ -125,6 +125,20 @@ fn outputs() -> impl Iterator<Item = &'static Var> {
     VARIABLES.iter().filter(|v| v.causality == Causality::Output)
 }
 
+/// The part both versions write alike after `<CoSimulation>`: unit
+/// definitions, log categories, the default experiment, and the opening of
+/// the variable list.
+fn shared_preamble(x: &mut String) {
+    unit_definitions(x);
+    log_categories(x);
+    let _ = writeln!(
+        x,
+        "  <DefaultExperiment startTime=\"0.0\" stepSize=\"{}\"/>",
+        num(default_step())
+    );
+    x.push_str("  <ModelVariables>\n");
+}
+
 /// FMI 2.0 modelDescription.xml.
 pub fn fmi2() -> String {
     let mut x = String::new();
@@ -138,14 +152,7 @@ pub fn fmi2() -> String {
         x,
         "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"false\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>"
     );
-    unit_definitions(&mut x);
-    log_categories(&mut x);
-    let _ = writeln!(
-        x,
-        "  <DefaultExperiment startTime=\"0.0\" stepSize=\"{}\"/>",
-        num(default_step())
-    );
-    x.push_str("  <ModelVariables>\n");
+    shared_preamble(&mut x);
     for v in VARIABLES {
         let _ = writeln!(x, "    <!-- index {} -->", v.vr + 1);
         let _ = writeln!(x, "    <ScalarVariable {}>", common_attrs(v));
@@ -186,14 +193,7 @@ pub fn fmi3() -> String {
         x,
         "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" needsExecutionTool=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"false\" providesAdjointDerivatives=\"false\" providesPerElementDependencies=\"false\" canHandleVariableCommunicationStepSize=\"false\" maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"false\" mightReturnEarlyFromDoStep=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\" hasEventMode=\"false\" providesEvaluateDiscreteStates=\"false\"/>"
     );
-    unit_definitions(&mut x);
-    log_categories(&mut x);
-    let _ = writeln!(
-        x,
-        "  <DefaultExperiment startTime=\"0.0\" stepSize=\"{}\"/>",
-        num(default_step())
-    );
-    x.push_str("  <ModelVariables>\n");
+    shared_preamble(&mut x);
     for v in VARIABLES {
         let mut e = format!("    <{} {}", v.ty.fmi3_name(), common_attrs(v));
         if v.ty == VarType::Real {
