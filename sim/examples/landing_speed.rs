@@ -6,7 +6,7 @@
 //! of the simulator crate alone (no Rerun, no FMI), which
 //! scripts/bench-jsbsim.sh times next to JSBSim.
 //!
-//! `cargo run --release -p runway-friction-sim --example landing_speed -- [N] [--rate HZ] [--surface NAME] [--truth-only]`
+//! `cargo run --release -p runway-friction-sim --example landing_speed -- [N] [--rate HZ] [--substeps N] [--surface NAME] [--truth-only]`
 
 use estimator::Aircraft;
 use runway_friction_sim::tyre::Surface;
@@ -38,6 +38,7 @@ fn one(sc: &Scenario, truth_only: bool) -> Result<(f64, f64), String> {
 fn main() -> Result<(), String> {
     let mut n = 5usize;
     let mut rate = None;
+    let mut substeps = None;
     let mut surface = Surface::wet();
     let mut truth_only = false;
     let mut args = std::env::args().skip(1);
@@ -46,6 +47,10 @@ fn main() -> Result<(), String> {
             "--rate" => {
                 let v = args.next().ok_or("--rate needs a value in Hz")?;
                 rate = Some(v.parse::<f64>().map_err(|e| format!("--rate {v}: {e}"))?);
+            }
+            "--substeps" => {
+                let v = args.next().ok_or("--substeps needs a count")?;
+                substeps = Some(v.parse::<u32>().map_err(|e| format!("--substeps {v}: {e}"))?);
             }
             "--surface" => {
                 let v = args.next().ok_or("--surface needs a name")?;
@@ -59,6 +64,9 @@ fn main() -> Result<(), String> {
     if let Some(r) = rate {
         sc.landing.step_rate_hz = r;
     }
+    if let Some(n) = substeps {
+        sc.landing.wheel_substeps = n;
+    }
     let mut best = f64::INFINITY;
     let mut stop = 0.0;
     for _ in 0..n.max(1) {
@@ -67,8 +75,8 @@ fn main() -> Result<(), String> {
         stop = stop_s;
     }
     println!(
-        "{{\"ms_per_sim_s\": {best:.6}, \"stop_time_s\": {stop:.3}, \"step_rate_hz\": {:.1}, \"surface\": \"{}\", \"truth_only\": {truth_only}}}",
-        sc.landing.step_rate_hz, sc.runway.surface.name
+        "{{\"ms_per_sim_s\": {best:.6}, \"stop_time_s\": {stop:.3}, \"step_rate_hz\": {:.1}, \"wheel_substeps\": {}, \"surface\": \"{}\", \"truth_only\": {truth_only}}}",
+        sc.landing.step_rate_hz, sc.landing.wheel_substeps, sc.runway.surface.name
     );
     Ok(())
 }

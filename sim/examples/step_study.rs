@@ -1,10 +1,13 @@
-//! Step-size study: the thesis landing on dry, wet and snow/ice at several
-//! integration rates against the 1 kHz reference run of the same model
-//! (same seed, same recorder). Prints, per rate, the relative error of the
-//! stopping distance and of the mean true and estimated mu during full
-//! braking, and the CPU time per simulated second of the truth alone.
+//! Step-size study: the thesis landing on dry, wet and snow/ice with each
+//! integration scheme against the 1 kHz single-rate RK4 reference run of
+//! the same model (same seed, same recorder). A scheme is `RATExN`: the
+//! rigid body at RATE Hz with N wheel/antiskid sub-steps per step
+//! (multirate), `RATEx1` single-rate RK4. Prints, per scheme, the relative
+//! error of the stopping distance and of the mean true and estimated mu
+//! during full braking, and the CPU time per simulated second of the truth
+//! alone.
 //!
-//! `cargo run --release -p runway-friction-sim --example step_study [rates...]`
+//! `cargo run --release -p runway-friction-sim --example step_study [RATExN ...]`
 
 use estimator::Aircraft;
 use runway_friction_sim::tyre::Surface;
@@ -34,39 +37,59 @@ fn truth_ms_per_sim_s(sc: &Scenario) -> f64 {
     t0.elapsed().as_secs_f64() * 1e3 / sim_s
 }
 
+/// `RATExN` (or `RATE`: single rate).
+fn parse_scheme(a: &str) -> (f64, u32) {
+    let (r, n) = a.split_once('x').unwrap_or((a, "1"));
+    (
+        r.parse().expect("scheme RATExN: RATE in Hz"),
+        n.parse().expect("scheme RATExN: N sub-steps"),
+    )
+}
+
 fn main() {
-    let rates: Vec<f64> = std::env::args()
-        .skip(1)
-        .map(|a| a.parse().expect("rate in Hz"))
-        .collect();
-    let rates = if rates.is_empty() {
-        vec![500.0, 250.0, 200.0, 125.0, 100.0]
+    let schemes: Vec<(f64, u32)> = std::env::args().skip(1).map(|a| parse_scheme(&a)).collect();
+    let schemes = if schemes.is_empty() {
+        vec![
+            (500.0, 1),
+            (250.0, 1),
+            (250.0, 2),
+            (250.0, 4),
+            (200.0, 5),
+            (125.0, 4),
+            (125.0, 8),
+            (100.0, 5),
+            (100.0, 10),
+        ]
     } else {
-        rates
+        schemes
     };
     let ac = Aircraft::default_bizjet();
-    println!("surface   rate_hz  d_stop_%   d_mu_true_fb_%  d_mu_est_fb_%  ms_per_sim_s");
+    println!("surface   body_hz x substeps  d_stop_%   d_mu_true_fb_%  d_mu_est_fb_%  ms_per_sim_s");
     for surface in [Surface::dry(), Surface::wet(), Surface::snow_ice()] {
         let mut sc = Scenario::thesis(surface.clone());
         sc.landing.step_rate_hz = 1000.0;
+        sc.landing.wheel_substeps = 1;
         let r = summary(&ac, &sc);
         println!(
-            "{:<9} {:>7.0}  (reference: {:.2} m, mu_true {:.5}, mu_est {:.5})  {:.3}",
+            "{:<9} {:>7.0} x {:<3}  (reference: {:.2} m, mu_true {:.5}, mu_est {:.5})  {:.3}",
             surface.name,
             1000.0,
+            1,
             r.stopping_distance_m,
             r.mu_true_mean_full_braking,
             r.mu_est_mean_full_braking,
             truth_ms_per_sim_s(&sc)
         );
-        for &hz in &rates {
+        for &(hz, n) in &schemes {
             sc.landing.step_rate_hz = hz;
+            sc.landing.wheel_substeps = n;
             let s = summary(&ac, &sc);
             let rel = |a: f64, b: f64| 100.0 * (a - b) / b;
             println!(
-                "{:<9} {:>7.0}  {:>+8.4}   {:>+13.4}  {:>+13.4}  {:.3}",
+                "{:<9} {:>7.0} x {:<3}  {:>+8.4}   {:>+13.4}  {:>+13.4}  {:.3}",
                 surface.name,
                 hz,
+                n,
                 rel(s.stopping_distance_m, r.stopping_distance_m),
                 rel(s.mu_true_mean_full_braking, r.mu_true_mean_full_braking),
                 rel(s.mu_est_mean_full_braking, r.mu_est_mean_full_braking),

@@ -35,7 +35,10 @@ use crate::air_data::{air_data, AirDataContext};
 use crate::antiskid::{Antiskid, AntiskidInputs};
 use crate::autopilot::{ApInputs, Autopilot};
 pub use crate::gear::GearTruth;
-use crate::gear::{BodyState, GearLeg, LegInputs};
+use crate::gear::{
+    kinematic_slip, slip_angle_rad, tyre_curve_speed_mps, BodyState, GearLeg, LegInputs, LegKinematics,
+    AIRBORNE_SLIP_RELAXATION_S,
+};
 use crate::rigid_body::{quaternion_rate, MassModel};
 use crate::scenario::{LandingConfig, Scenario};
 use crate::truth::aero::aero_forces;
@@ -63,6 +66,27 @@ const SLIP: usize = 16;
 const NX: usize = 19;
 
 type StateVec = [f64; NX];
+
+/// How the tyre forces enter a derivative evaluation.
+#[derive(Clone, Copy, Debug)]
+enum TyreForces<'a> {
+    /// The tyre model at the state's wheel speeds and transient slips
+    /// (single-rate RK4, and the truth at every step).
+    Instantaneous,
+    /// Longitudinal and lateral coefficients per leg held over the step
+    /// (the multirate scheme's rigid-body stages: the sub-cycled wheels'
+    /// mean coefficients); the wheel states are not differentiated.
+    Held(&'a [(f64, f64); N_GEAR]),
+}
+
+/// Linearly implicit (Rosenbrock-type, trapezoidal weight) wheel update:
+/// `(I - gamma h J) dx = h f(x)`, second order for `gamma = 1/2` and
+/// A-stable, so the wheel-tyre mode (a few hundred rad/s, faster on the
+/// nose wheel at low speed) never limits the sub-step.
+const WHEEL_IMPLICIT_GAMMA: f64 = 0.5;
+/// Below this determinant of `I - gamma h J` (a wheel far beyond the
+/// friction peak at a long sub-step) the update falls back to explicit Euler.
+const WHEEL_IMPLICIT_MIN_DET: f64 = 0.1;
 
 /// Gear indices.
 const NOSE: usize = 0;
@@ -188,6 +212,16 @@ pub struct Simulator {
     engines: [EngineState; MAX_ENGINES],
     autopilot: Option<Autopilot>,
     truth: TruthSample,
+    /// The state derivative at the current state (from the truth evaluation):
+    /// the multirate scheme's predictor.
+    dx_truth: StateVec,
+    /// Wheel and antiskid sub-steps per rigid-body step (1: single-rate RK4).
+    wheel_substeps: usize,
+    /// Each leg's tyre model with its inputs validated (multirate wheels).
+    curves: [tyre::CombinedCurve; N_GEAR],
+    /// Time and CG position of the touchdown, interpolated between the
+    /// last airborne and the first weight-on-wheels sample.
+    touchdown_crossing: Option<(f64, Vec3<Runway>)>,
 }
 
 fn to_arr(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
@@ -252,6 +286,14 @@ impl Simulator {
             });
         }
         let gear: [GearLeg; N_GEAR] = gear.try_into().expect("three legs");
+        let mut curves = Vec::with_capacity(N_GEAR);
+        for (i, g) in gear.iter().enumerate() {
+            curves.push(
+                tyre::CombinedCurve::new(&scenario.runway.surface, &g.tyre)
+                    .map_err(|e| format!("aircraft gear.{}.tyre: {e}", GEAR_NAMES[i]))?,
+            );
+        }
+        let curves: [tyre::CombinedCurve; N_GEAR] = curves.try_into().expect("three legs");
         let mk_antiskid = |leg: &estimator::aircraft::Gear, name: &str| {
             let torque = leg.max_brake_torque_n_m * leg.wheels as f64;
             Antiskid::new(torque.max(UNBRAKED_LEG_TORQUE_N_M))
@@ -333,6 +375,7 @@ impl Simulator {
         let q = c_rb.quaternion();
         x[QUAT..QUAT + 4].copy_from_slice(&[q.w, q.i, q.j, q.k]);
         let dt = 1.0 / lc.step_rate_hz;
+        let wheel_substeps = lc.wheel_substeps as usize;
         let mut sim = Self {
             aircraft,
             scenario,
@@ -360,6 +403,10 @@ impl Simulator {
             engines: [EngineState::default(); MAX_ENGINES],
             autopilot: None,
             truth: TruthSample::default(),
+            dx_truth: [0.0; NX],
+            wheel_substeps,
+            curves,
+            touchdown_crossing: None,
         };
         if let (Some(ap), Some(trim)) = (&sim.scenario.landing.approach, trim) {
             for e in sim.engines.iter_mut() {
@@ -371,9 +418,9 @@ impl Simulator {
         sim.aero_reference = sim.aircraft.aero_reference_from_cg();
         // The initial truth (air data for the engines), the controls from it,
         // then the truth under those controls.
-        sim.truth = sim.evaluate(0.0, &sim.x.clone(), &sim.controls.clone()).1;
-        sim.update_controls(0.0);
-        sim.truth = sim.evaluate(0.0, &sim.x.clone(), &sim.controls.clone()).1;
+        sim.refresh_truth();
+        sim.update_controls(0.0, true);
+        sim.refresh_truth();
         Ok(sim)
     }
 
@@ -405,9 +452,14 @@ impl Simulator {
     /// Set every wheel's angular speed (e.g. pre-spun for verification runs).
     pub fn set_wheel_speeds_radps(&mut self, w: [f64; N_GEAR]) {
         self.x[WHEEL..WHEEL + N_GEAR].copy_from_slice(&w);
-        self.truth = self
-            .evaluate(self.time_s(), &self.x.clone(), &self.controls.clone())
-            .1;
+        self.refresh_truth();
+    }
+
+    /// The truth (and the derivative) at the current state and controls.
+    fn refresh_truth(&mut self) {
+        let (dx, truth) = self.evaluate(self.time_s(), &self.x, &self.controls);
+        self.dx_truth = dx;
+        self.truth = truth;
     }
     /// Free-rolling wheel speeds at the current ground speed.
     pub fn spin_up_wheels(&mut self) {
@@ -423,10 +475,11 @@ impl Simulator {
             || self.time_s() >= lc.max_time_s
     }
 
-    /// Pilot, antiskid, spoilers, thrust and steering: sampled at the step
-    /// rate; the actuators and engines advance by `dt_actuators` (0 when
-    /// only reading the initial positions).
-    fn update_controls(&mut self, dt_actuators: f64) {
+    /// Pilot, antiskid (when `antiskid`; the multirate scheme runs it in
+    /// the wheel sub-steps), spoilers, thrust and steering: sampled at the
+    /// step rate; the actuators and engines advance by `dt_actuators` (0
+    /// when only reading the initial positions).
+    fn update_controls(&mut self, dt_actuators: f64, antiskid: bool) {
         let lc = self.scenario.landing.clone();
         let t = self.time_s();
         let tr = self.truth;
@@ -443,7 +496,7 @@ impl Simulator {
         } else {
             0.0
         };
-        for k in 0..2 {
+        for k in (0..2).filter(|_| antiskid) {
             let g = &tr.gear[k + 1];
             let out = self.antiskid[k].update(
                 self.dt,
@@ -575,12 +628,36 @@ impl Simulator {
 
     /// State derivative and the truth at `(t, x)` under `u`.
     fn evaluate(&self, t: f64, x: &StateVec, u: &Controls) -> (StateVec, TruthSample) {
-        self.evaluate_with(t, x, u, true)
+        self.evaluate_with(t, x, u, TyreForces::Instantaneous, true)
+    }
+
+    /// The rigid body as the legs see it at `x`.
+    fn body_state<'a>(x: &StateVec, c: &'a Rotation<Body, Runway>) -> BodyState<'a> {
+        BodyState {
+            c_runway_body: c,
+            position_runway_m: v3(x, POS),
+            velocity_runway_mps: v3(x, VEL),
+            body_rates_radps: v3(x, RATES),
+        }
+    }
+
+    /// Every leg's contact kinematics at `x` (nose wheel steered).
+    fn leg_kinematics(&self, x: &StateVec, steering_rad: f64) -> [LegKinematics; N_GEAR] {
+        let c = Rotation::<Body, Runway>::from_quaternion_wxyz(quat_components(x));
+        let body = Self::body_state(x, &c);
+        [0, 1, 2].map(|i| self.gear[i].kinematics(&body, if i == NOSE { steering_rad } else { 0.0 }))
     }
 
     /// State derivative at `(t, x)` under `u`; the truth's attitude outputs
     /// are filled only when `full` (the RK4 stages do not need them).
-    fn evaluate_with(&self, t: f64, x: &StateVec, u: &Controls, full: bool) -> (StateVec, TruthSample) {
+    fn evaluate_with(
+        &self,
+        t: f64,
+        x: &StateVec,
+        u: &Controls,
+        tyres: TyreForces,
+        full: bool,
+    ) -> (StateVec, TruthSample) {
         let ac = &self.aircraft;
         let lc = &self.scenario.landing;
         let q = quat_components(x);
@@ -588,15 +665,7 @@ impl Simulator {
         let pos: Vec3<Runway> = v3(x, POS);
         let vel: Vec3<Runway> = v3(x, VEL);
         let omega: Vec3<Body> = v3(x, RATES);
-        // Heading in the runway plane (the estimator's along/across axes).
-        let x_r = c * Vec3::<Body>::new(1.0, 0.0, 0.0);
-        let body = BodyState {
-            c_runway_body: &c,
-            position_runway_m: pos,
-            velocity_runway_mps: vel,
-            body_rates_radps: omega,
-            heading_sin_cos: x_r.y().atan2(x_r.x()).sin_cos(),
-        };
+        let body = Self::body_state(x, &c);
 
         let mut dx = [0.0; NX];
         let mut truth = TruthSample {
@@ -606,26 +675,43 @@ impl Simulator {
         };
         let mut tyre_f_b = Vec3::<Body>::zero();
         let mut tyre_m_b = Vec3::<Body>::zero();
-        for (i, leg) in self.gear.iter().enumerate() {
-            let out = leg.evaluate(
-                &self.scenario.runway.surface,
-                &body,
-                &LegInputs {
-                    wheel_speed_radps: x[WHEEL + i],
-                    tyre_slip: x[SLIP + i],
-                    steering_rad: if i == NOSE { u.steering_rad } else { 0.0 },
-                    brake_torque_n_m: u.brake_torque_n_m[i],
-                },
-            );
-            tyre_f_b += out.force_body_n;
-            tyre_m_b += out.moment_body_n_m;
-            dx[WHEEL + i] = out.wheel_acceleration_radps2;
-            dx[SLIP + i] = out.tyre_slip_rate_per_s;
-            truth.gear[i] = GearTruth {
-                brake_command: self.brake_command[i],
-                antiskid_active: i != NOSE && self.antiskid_active[i - 1],
-                ..out.truth
-            };
+        match tyres {
+            TyreForces::Instantaneous => {
+                // Heading in the runway plane (the estimator's along/across axes).
+                let x_r = c * Vec3::<Body>::new(1.0, 0.0, 0.0);
+                let heading_sin_cos = x_r.y().atan2(x_r.x()).sin_cos();
+                for (i, leg) in self.gear.iter().enumerate() {
+                    let out = leg.evaluate(
+                        &self.scenario.runway.surface,
+                        &body,
+                        &LegInputs {
+                            wheel_speed_radps: x[WHEEL + i],
+                            tyre_slip: x[SLIP + i],
+                            steering_rad: if i == NOSE { u.steering_rad } else { 0.0 },
+                            brake_torque_n_m: u.brake_torque_n_m[i],
+                            heading_sin_cos,
+                        },
+                    );
+                    tyre_f_b += out.force_body_n;
+                    tyre_m_b += out.moment_body_n_m;
+                    dx[WHEEL + i] = out.wheel_acceleration_radps2;
+                    dx[SLIP + i] = out.tyre_slip_rate_per_s;
+                    truth.gear[i] = GearTruth {
+                        brake_command: self.brake_command[i],
+                        antiskid_active: i != NOSE && self.antiskid_active[i - 1],
+                        ..out.truth
+                    };
+                }
+            }
+            TyreForces::Held(coefficients) => {
+                for (i, leg) in self.gear.iter().enumerate() {
+                    let k = leg.kinematics(&body, if i == NOSE { u.steering_rad } else { 0.0 });
+                    let (mu_x, mu_y) = coefficients[i];
+                    let (_, f_b, m_b) = leg.tyre_force(&c, &k, mu_x, mu_y);
+                    tyre_f_b += f_b;
+                    tyre_m_b += m_b;
+                }
+            }
         }
 
         let wind = self.wind.wind_runway_mps(t);
@@ -731,9 +817,49 @@ impl Simulator {
         (dx, truth)
     }
 
-    /// Advance one RK4 step; returns the truth at the new time.
+    /// Advance one step (single-rate RK4, or the multirate scheme when the
+    /// scenario sub-steps the wheels); returns the truth at the new time.
     pub fn step(&mut self) -> &TruthSample {
-        self.update_controls(self.dt);
+        let main_compression = |t: &TruthSample| {
+            t.gear[LEFT]
+                .strut_compression_m
+                .max(t.gear[RIGHT].strut_compression_m)
+        };
+        let before = (
+            self.truth.time_s,
+            self.truth.position_runway_m,
+            main_compression(&self.truth),
+            self.truth.weight_on_wheels,
+        );
+        if self.wheel_substeps > 1 {
+            self.step_multirate();
+        } else {
+            self.step_single_rate();
+        }
+        if self.touchdown_crossing.is_none() && self.truth.weight_on_wheels && !before.3 {
+            let c1 = main_compression(&self.truth);
+            let f = ((WOW_COMPRESSION_M - before.2) / (c1 - before.2)).clamp(0.0, 1.0);
+            let p = self.truth.position_runway_m;
+            self.touchdown_crossing = Some((
+                before.0 + f * (self.truth.time_s - before.0),
+                before.1 + (p - before.1) * f,
+            ));
+        }
+        &self.truth
+    }
+
+    /// Time and CG position at touchdown (main-gear strut compression
+    /// crossing the weight-on-wheels threshold, interpolated between the
+    /// steps, so a landing's distances do not depend on the step size);
+    /// `None` before touchdown or when the run started on its wheels.
+    pub fn touchdown_crossing(&self) -> Option<(f64, Vec3<Runway>)> {
+        self.touchdown_crossing
+    }
+
+    /// Classical RK4 of the whole state, every control sampled at the step
+    /// rate (the step study's reference scheme).
+    fn step_single_rate(&mut self) {
+        self.update_controls(self.dt, true);
         let u = self.controls;
         let t = self.time_s();
         let h = self.dt;
@@ -745,10 +871,11 @@ impl Simulator {
             }
             o
         };
-        let (k1, _) = self.evaluate_with(t, &x0, &u, false);
-        let (k2, _) = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k1, 0.5 * h), &u, false);
-        let (k3, _) = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k2, 0.5 * h), &u, false);
-        let (k4, _) = self.evaluate_with(t + h, &axpy(&x0, &k3, h), &u, false);
+        let f = TyreForces::Instantaneous;
+        let (k1, _) = self.evaluate_with(t, &x0, &u, f, false);
+        let (k2, _) = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k1, 0.5 * h), &u, f, false);
+        let (k3, _) = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k2, 0.5 * h), &u, f, false);
+        let (k4, _) = self.evaluate_with(t + h, &axpy(&x0, &k3, h), &u, f, false);
         let mut x = x0;
         for i in 0..NX {
             x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
@@ -760,15 +887,196 @@ impl Simulator {
         }
         self.x = x;
         self.step_index += 1;
-        self.truth = self.evaluate(self.time_s(), &self.x, &u).1;
-        &self.truth
+        self.refresh_truth();
+    }
+
+    /// Multirate step: the rigid body (with aerodynamics, engines, struts,
+    /// autopilot and steering) by RK4 at the step rate; the stiff part, each
+    /// wheel's spin and transient slip and the antiskid, sub-cycled at
+    /// `wheel_substeps` times that rate on the body's contact kinematics
+    /// interpolated over the step, with one tyre-model evaluation per
+    /// sub-step (linearly implicit update). The body then sees each leg's
+    /// friction coefficients averaged over the sub-steps, applied with the
+    /// normal load and geometry of every RK4 stage, so the tyre impulse over
+    /// the step is the sub-cycled one.
+    fn step_multirate(&mut self) {
+        self.update_controls(self.dt, false);
+        let t = self.time_s();
+        let big_h = self.dt;
+        let n_sub = self.wheel_substeps;
+        let h = big_h / n_sub as f64;
+        let x0 = self.x;
+        let steering = self.controls.steering_rad;
+        // The body at the end of the step, predicted by explicit Euler on
+        // the derivative at its start: only the legs' kinematics (loads and
+        // contact velocities) are interpolated between the two.
+        let mut xp = x0;
+        for i in 0..WHEEL {
+            xp[i] += big_h * self.dx_truth[i];
+        }
+        let kin0 = self.leg_kinematics(&x0, steering);
+        let kin1 = self.leg_kinematics(&xp, steering);
+        let gs0 = x0[VEL].hypot(x0[VEL + 1]);
+        let gs1 = xp[VEL].hypot(xp[VEL + 1]);
+        let surface = &self.scenario.runway.surface;
+        let rolling = |k: &LegKinematics, i: usize| {
+            if k.normal_load_n > 0.0 {
+                tyre::rolling_resistance(
+                    surface,
+                    &self.gear[i].tyre,
+                    k.vx_mps.hypot(k.vy_mps),
+                    k.normal_load_n,
+                )
+                .map(|r| r.total())
+                .unwrap_or(0.0)
+            } else {
+                0.0
+            }
+        };
+        let rr0 = [0, 1, 2].map(|i| rolling(&kin0[i], i));
+        let rr1 = [0, 1, 2].map(|i| rolling(&kin1[i], i));
+        let lerp = |a: f64, b: f64, f: f64| a + (b - a) * f;
+        let mut omega = [x0[WHEEL], x0[WHEEL + 1], x0[WHEEL + 2]];
+        let mut slip = [x0[SLIP], x0[SLIP + 1], x0[SLIP + 2]];
+        let mut mean = [(0.0, 0.0); N_GEAR];
+        for j in 0..n_sub {
+            // The antiskid samples the wheels at the start of the sub-step.
+            let f0 = j as f64 / n_sub as f64;
+            for k in 0..2 {
+                let g = k + 1;
+                let load = lerp(kin0[g].normal_load_n, kin1[g].normal_load_n, f0);
+                let vx = lerp(kin0[g].vx_mps, kin1[g].vx_mps, f0);
+                let out = self.antiskid[k].update(
+                    h,
+                    AntiskidInputs {
+                        brake_command: self.pilot_brake,
+                        ground_speed_mps: lerp(gs0, gs1, f0),
+                        wheel_slip: if load > 0.0 {
+                            kinematic_slip(vx, omega[g] * self.gear[g].radius_m)
+                        } else {
+                            0.0
+                        },
+                    },
+                );
+                self.antiskid_active[k] = out.active;
+                self.brake_command[g] = out.brake_command;
+                self.controls.brake_torque_n_m[g] = out.brake_torque_nm;
+            }
+            // The wheels, on the kinematics at the sub-step's midpoint.
+            let fm = (j as f64 + 0.5) / n_sub as f64;
+            for i in 0..N_GEAR {
+                let (w1, s1, mu_x, mu_y) = self.wheel_substep(
+                    i,
+                    h,
+                    lerp(kin0[i].normal_load_n, kin1[i].normal_load_n, fm),
+                    lerp(kin0[i].vx_mps, kin1[i].vx_mps, fm),
+                    lerp(kin0[i].vy_mps, kin1[i].vy_mps, fm),
+                    lerp(rr0[i], rr1[i], fm),
+                    self.controls.brake_torque_n_m[i],
+                    omega[i],
+                    slip[i],
+                );
+                omega[i] = w1;
+                slip[i] = s1;
+                mean[i].0 += mu_x / n_sub as f64;
+                mean[i].1 += mu_y / n_sub as f64;
+            }
+        }
+        let u = self.controls;
+        let held = TyreForces::Held(&mean);
+        let axpy = |a: &StateVec, k: &StateVec, s: f64| {
+            let mut o = *a;
+            for (oi, ki) in o.iter_mut().zip(k.iter()) {
+                *oi += s * ki;
+            }
+            o
+        };
+        let (k1, _) = self.evaluate_with(t, &x0, &u, held, false);
+        let (k2, _) = self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k1, 0.5 * big_h), &u, held, false);
+        let (k3, _) = self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k2, 0.5 * big_h), &u, held, false);
+        let (k4, _) = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), &u, held, false);
+        let mut x = x0;
+        for i in 0..WHEEL {
+            x[i] += big_h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        let qn = quat(&x);
+        x[QUAT..QUAT + 4].copy_from_slice(&[qn.w, qn.i, qn.j, qn.k]);
+        x[WHEEL..WHEEL + N_GEAR].copy_from_slice(&omega);
+        x[SLIP..SLIP + N_GEAR].copy_from_slice(&slip);
+        self.x = x;
+        self.step_index += 1;
+        self.refresh_truth();
+    }
+
+    /// One wheel sub-step of leg `i` over `h` on the given load, contact
+    /// velocity (along, across the wheel), rolling coefficient and brake
+    /// torque: the linearly implicit update of (wheel speed, transient
+    /// slip) with the exact Jacobian of the tyre curve. Returns the new
+    /// wheel speed and slip and the sub-step's mean tyre coefficients
+    /// (longitudinal, lateral) to second order.
+    #[allow(clippy::too_many_arguments)]
+    fn wheel_substep(
+        &self,
+        i: usize,
+        h: f64,
+        load_n: f64,
+        vx: f64,
+        vy: f64,
+        rolling_coefficient: f64,
+        brake_torque_n_m: f64,
+        omega: f64,
+        slip: f64,
+    ) -> (f64, f64, f64, f64) {
+        let leg = &self.gear[i];
+        let a = WHEEL_IMPLICIT_GAMMA * h;
+        if load_n <= 0.0 {
+            // Airborne: the tread deflection relaxes (linear), the wheel
+            // spins down only under a brake.
+            let ds = h * leg.slip_rate(0.0, vx, omega, slip) / (1.0 + a / AIRBORNE_SLIP_RELAXATION_S);
+            let dw = h * leg.wheel_acceleration(omega, vx, 0.0, 0.0, 0.0, brake_torque_n_m);
+            return ((omega + dw).max(0.0), slip + ds, 0.0, 0.0);
+        }
+        let s = slip.clamp(-1.0, 1.0);
+        let c = self.curves[i].coefficients_with_slope(
+            s.abs(),
+            slip_angle_rad(vx, vy),
+            tyre_curve_speed_mps(vx, vy),
+        );
+        let sign = s.signum();
+        let mu_x = c.longitudinal * sign;
+        let mu_y = c.lateral;
+        // d mu_x / d s = f'(|s|) (the curve is odd in s); zero where the slip is clamped.
+        let inside = slip.abs() < 1.0;
+        let dmu_x = if inside { c.longitudinal_slope } else { 0.0 };
+        let dmu_y = if inside { c.lateral_slope * sign } else { 0.0 };
+        let f_w = leg.wheel_acceleration(omega, vx, load_n, mu_x, rolling_coefficient, brake_torque_n_m);
+        let f_s = leg.slip_rate(load_n, vx, omega, slip);
+        // A wheel held at zero speed by its brake has no slope in omega or s.
+        let locked = omega <= 0.0 && f_w <= 0.0;
+        let j_ws = if locked {
+            0.0
+        } else {
+            dmu_x * load_n * leg.radius_m / leg.inertia_kg_m2
+        };
+        let j_sw = -leg.radius_m / leg.relaxation_length_m;
+        let j_ss = -vx.abs() / leg.relaxation_length_m;
+        let (m12, m21, m22) = (-a * j_ws, -a * j_sw, 1.0 - a * j_ss);
+        let det = m22 - m12 * m21;
+        let (r_w, r_s) = (h * f_w, h * f_s);
+        let (dw, ds) = if det > WHEEL_IMPLICIT_MIN_DET {
+            ((r_w * m22 - m12 * r_s) / det, (r_s - m21 * r_w) / det)
+        } else {
+            (r_w, r_s)
+        };
+        let w1 = (omega + dw).max(0.0);
+        let ds_mid = 0.5 * ((s + ds).clamp(-1.0, 1.0) - s);
+        (w1, slip + ds, mu_x + dmu_x * ds_mid, mu_y + dmu_y * ds_mid)
     }
 
     /// Specific force the truth reports, for checks: equals the state
     /// derivative minus gravity, rotated to body axes.
     pub fn acceleration_runway_mps2(&self) -> Vec3<Runway> {
-        let (dx, _) = self.evaluate(self.time_s(), &self.x, &self.controls);
-        v3(&dx, VEL)
+        v3(&self.dx_truth, VEL)
     }
 
     /// Gravity in runway axes.

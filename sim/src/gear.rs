@@ -31,7 +31,7 @@ const BOTTOMING_FACTOR: f64 = 20.0;
 /// compression along the strut stays finite at extreme attitudes (78 deg).
 const STRUT_AXIS_MIN_COS: f64 = 0.2;
 /// Off the ground the tread deflection (transient slip) relaxes with this time constant.
-const AIRBORNE_SLIP_RELAXATION_S: f64 = 0.01;
+pub(crate) const AIRBORNE_SLIP_RELAXATION_S: f64 = 0.01;
 /// Floor on the in-plane length of the wheel heading (a wheel pointing
 /// straight down has none).
 const MIN_HEADING_NORM: f64 = 1e-9;
@@ -88,8 +88,6 @@ pub struct BodyState<'a> {
     pub position_runway_m: Vec3<Runway>,
     pub velocity_runway_mps: Vec3<Runway>,
     pub body_rates_radps: Vec3<Body>,
-    /// Aircraft heading in the runway plane: (sin, cos).
-    pub heading_sin_cos: (f64, f64),
 }
 
 /// The leg's own state and inputs.
@@ -99,6 +97,9 @@ pub struct LegInputs {
     pub tyre_slip: f64,
     pub steering_rad: f64,
     pub brake_torque_n_m: f64,
+    /// Aircraft heading in the runway plane: (sin, cos) (for the truth's
+    /// along/across split).
+    pub heading_sin_cos: (f64, f64),
 }
 
 /// What a leg gives back.
@@ -110,6 +111,22 @@ pub struct LegOutputs {
     pub wheel_acceleration_radps2: f64,
     pub tyre_slip_rate_per_s: f64,
     pub truth: GearTruth,
+}
+
+/// A leg's contact kinematics at one instant (everything but the tyre model).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct LegKinematics {
+    /// Strut load along the runway normal (N, >= 0).
+    pub normal_load_n: f64,
+    pub compression_m: f64,
+    /// Compressed contact point relative to the CG, body axes.
+    pub contact_body_m: Vec3<Body>,
+    /// Wheel heading and the horizontal normal to its right, runway plane.
+    pub heading_runway: Vec3<Runway>,
+    pub lateral_runway: Vec3<Runway>,
+    /// Contact-point ground velocity along and across the wheel heading.
+    pub vx_mps: f64,
+    pub vy_mps: f64,
 }
 
 /// Strut compression, its rate, the compressed contact point (body axes)
@@ -143,27 +160,58 @@ impl GearLeg {
         }
     }
 
-    /// Forces, moments, wheel and slip rates and the truth of this leg.
-    pub fn evaluate(&self, surface: &Surface, b: &BodyState, u: &LegInputs) -> LegOutputs {
+    /// Contact kinematics: strut load, contact point, wheel heading and the
+    /// contact point's ground velocity along and across it (no tyre model).
+    pub fn kinematics(&self, b: &BodyState, steering_rad: f64) -> LegKinematics {
         let c = b.c_runway_body;
         let st = self.strut(b);
-        let n = st.load_n;
         // Wheel heading in the runway plane and the contact point's ground
         // velocity along (vx) and across (vy) it.
-        let delta = u.steering_rad;
+        let delta = steering_rad;
         let fwd_r = *c * Vec3::<Body>::new(delta.cos(), delta.sin(), 0.0);
         let h = fwd_r.x().hypot(fwd_r.y()).max(MIN_HEADING_NORM);
         let e_f = Vec3::<Runway>::new(fwd_r.x() / h, fwd_r.y() / h, 0.0);
         let e_l = Vec3::<Runway>::new(-e_f.y(), e_f.x(), 0.0);
         let vx = st.contact_velocity_runway_mps.dot(&e_f);
         let vy = st.contact_velocity_runway_mps.dot(&e_l);
+        LegKinematics {
+            normal_load_n: st.load_n,
+            compression_m: st.compression_m,
+            contact_body_m: st.contact_body_m,
+            heading_runway: e_f,
+            lateral_runway: e_l,
+            vx_mps: vx,
+            vy_mps: vy,
+        }
+    }
+
+    /// Tyre force and moment about the CG for the coefficients `mu_x`
+    /// (along the wheel, retarding) and `mu_y` (across it), runway and body axes.
+    pub fn tyre_force(
+        &self,
+        c: &Rotation<Body, Runway>,
+        k: &LegKinematics,
+        mu_x: f64,
+        mu_y: f64,
+    ) -> (Vec3<Runway>, Vec3<Body>, Vec3<Body>) {
+        let n = k.normal_load_n;
+        // Friction opposes the wheel's slip, the normal load is along the
+        // runway normal (up).
+        let f_r = k.heading_runway * (-mu_x * n) + k.lateral_runway * (-mu_y * n) + Vec3::new(0.0, 0.0, -n);
+        let f_b = c.apply_inverse(f_r);
+        (f_r, f_b, k.contact_body_m.cross(&f_b))
+    }
+
+    /// Forces, moments, wheel and slip rates and the truth of this leg.
+    pub fn evaluate(&self, surface: &Surface, b: &BodyState, u: &LegInputs) -> LegOutputs {
+        let c = b.c_runway_body;
+        let k = self.kinematics(b, u.steering_rad);
+        let n = k.normal_load_n;
+        let (vx, vy) = (k.vx_mps, k.vy_mps);
         let speed = vx.hypot(vy);
         let omega_w = u.wheel_speed_radps;
         let slip = u.tyre_slip.clamp(-1.0, 1.0);
-        let alpha = vy.atan2(vx.abs().max(SLIP_ANGLE_MIN_SPEED_MPS)).clamp(
-            -tyre::cornering::MAX_SLIP_ANGLE_RAD,
-            tyre::cornering::MAX_SLIP_ANGLE_RAD,
-        );
+        let alpha = slip_angle_rad(vx, vy);
         let (mu_x, mu_y, rr) = if n > 0.0 {
             // Below the tyre model's static speed its coefficient is the
             // held-brake limit whatever the slip; near standstill the
@@ -182,40 +230,14 @@ impl GearLeg {
         } else {
             (0.0, 0.0, 0.0)
         };
-        // Tyre force on the aircraft, runway axes: friction opposes the
-        // wheel's slip, the normal load is along the runway normal (up).
-        let f_r = e_f * (-mu_x * n) + e_l * (-mu_y * n) + Vec3::new(0.0, 0.0, -n);
-        let f_b = c.apply_inverse(f_r);
+        let (f_r, f_b, m_b) = self.tyre_force(c, &k, mu_x, mu_y);
+        let domega = self.wheel_acceleration(omega_w, vx, n, mu_x, rr, u.brake_torque_n_m);
+        let slip_rate = self.slip_rate(n, vx, omega_w, u.tyre_slip);
 
-        // Wheel spin: friction spins up, brake and rolling resistance slow
-        // it (rolling resistance reaches the aircraft through the slip it
-        // causes); negative slip (wheel faster than the ground) is added as
-        // a braking torque.
-        let wheel = Wheel {
-            radius_m: self.radius_m,
-            inertia_kg_m2: self.inertia_kg_m2,
-            angular_speed_radps: omega_w,
-        };
-        let mut domega = wheel.derivative(&WheelLoads {
-            ground_speed_mps: vx.max(0.0),
-            load_n: n,
-            friction_coefficient: mu_x.max(0.0),
-            rolling_coefficient: rr,
-            brake_torque_nm: u.brake_torque_n_m,
-        });
-        if mu_x < 0.0 {
-            domega += mu_x * n * self.radius_m / self.inertia_kg_m2;
-        }
-        let slip_rate = if n > 0.0 {
-            ((vx - omega_w * self.radius_m) - vx.abs() * slip) / self.relaxation_length_m
-        } else {
-            -u.tyre_slip / AIRBORNE_SLIP_RELAXATION_S
-        };
-
-        let (s_h, c_h) = b.heading_sin_cos;
+        let (s_h, c_h) = u.heading_sin_cos;
         LegOutputs {
             force_body_n: f_b,
-            moment_body_n_m: st.contact_body_m.cross(&f_b),
+            moment_body_n_m: m_b,
             wheel_acceleration_radps2: domega,
             tyre_slip_rate_per_s: slip_rate,
             truth: GearTruth {
@@ -223,13 +245,9 @@ impl GearLeg {
                 force_runway_n: f_r,
                 longitudinal_friction_n: -(f_r.x() * c_h + f_r.y() * s_h),
                 lateral_friction_n: -f_r.x() * s_h + f_r.y() * c_h,
-                strut_compression_m: st.compression_m,
+                strut_compression_m: k.compression_m,
                 wheel_speed_radps: omega_w,
-                slip_ratio: if vx > STOPPED_SPEED_MPS {
-                    ((vx - omega_w * self.radius_m) / vx).clamp(-1.0, 1.0)
-                } else {
-                    0.0
-                },
+                slip_ratio: kinematic_slip(vx, omega_w * self.radius_m),
                 tyre_slip: slip,
                 slip_angle_rad: alpha,
                 mu_x,
@@ -240,4 +258,68 @@ impl GearLeg {
             },
         }
     }
+
+    /// Wheel spin: friction spins up, brake and rolling resistance slow it
+    /// (rolling resistance reaches the aircraft through the slip it causes);
+    /// negative slip (wheel faster than the ground) is added as a braking
+    /// torque.
+    pub fn wheel_acceleration(
+        &self,
+        omega_radps: f64,
+        vx_mps: f64,
+        load_n: f64,
+        mu_x: f64,
+        rolling_coefficient: f64,
+        brake_torque_n_m: f64,
+    ) -> f64 {
+        let wheel = Wheel {
+            radius_m: self.radius_m,
+            inertia_kg_m2: self.inertia_kg_m2,
+            angular_speed_radps: omega_radps,
+        };
+        let mut domega = wheel.derivative(&WheelLoads {
+            ground_speed_mps: vx_mps.max(0.0),
+            load_n,
+            friction_coefficient: mu_x.max(0.0),
+            rolling_coefficient,
+            brake_torque_nm: brake_torque_n_m,
+        });
+        if mu_x < 0.0 {
+            domega += mu_x * load_n * self.radius_m / self.inertia_kg_m2;
+        }
+        domega
+    }
+
+    /// Rate of the transient slip: `sigma ds/dt = (V_x - omega R) - |V_x| s`
+    /// on the ground, relaxing to zero in the air.
+    pub fn slip_rate(&self, load_n: f64, vx_mps: f64, omega_radps: f64, tyre_slip: f64) -> f64 {
+        if load_n > 0.0 {
+            ((vx_mps - omega_radps * self.radius_m) - vx_mps.abs() * tyre_slip) / self.relaxation_length_m
+        } else {
+            -tyre_slip / AIRBORNE_SLIP_RELAXATION_S
+        }
+    }
+}
+
+/// Kinematic slip ratio `(V_x - omega R) / V_x` (0 below the stopped speed).
+pub fn kinematic_slip(vx_mps: f64, wheel_surface_speed_mps: f64) -> f64 {
+    if vx_mps > STOPPED_SPEED_MPS {
+        ((vx_mps - wheel_surface_speed_mps) / vx_mps).clamp(-1.0, 1.0)
+    } else {
+        0.0
+    }
+}
+
+/// Slip angle of the contact point's ground velocity, limited to the tyre
+/// model's domain.
+pub fn slip_angle_rad(vx_mps: f64, vy_mps: f64) -> f64 {
+    vy_mps.atan2(vx_mps.abs().max(SLIP_ANGLE_MIN_SPEED_MPS)).clamp(
+        -tyre::cornering::MAX_SLIP_ANGLE_RAD,
+        tyre::cornering::MAX_SLIP_ANGLE_RAD,
+    )
+}
+
+/// Speed passed to the slip curve (see [`TYRE_CURVE_MIN_SPEED_MPS`]).
+pub fn tyre_curve_speed_mps(vx_mps: f64, vy_mps: f64) -> f64 {
+    vx_mps.hypot(vy_mps).max(TYRE_CURVE_MIN_SPEED_MPS)
 }

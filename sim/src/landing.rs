@@ -210,7 +210,9 @@ pub fn run_landing_with(
     let mut handle = |t: &TruthSample, sim: &Simulator| -> Result<(), SimError> {
         if let Some(td) = sim.touchdown_time_s() {
             if x_td.is_nan() {
-                x_td = t.position_runway_m.x();
+                x_td = sim
+                    .touchdown_crossing()
+                    .map_or(t.position_runway_m.x(), |(_, p)| p.x());
             }
             if t.time_s >= td {
                 roll.add(t.mu_true);

@@ -151,6 +151,9 @@ impl Runway {
     }
 }
 
+/// Upper bound on `LandingConfig::wheel_substeps` (a typo guard).
+pub const MAX_WHEEL_SUBSTEPS: u32 = 1000;
+
 /// Landing and simulation settings. Defaults reproduce the thesis's landing
 /// (section 4.1): 6.4 ft CG height with the mains touching, 100 kt, alpha
 /// and pitch 1 deg, wings level, full braking at 2.7 s, stop below 2 kt.
@@ -159,10 +162,15 @@ impl Runway {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LandingConfig {
-    /// Integration rate of the fixed-step RK4 (and of the sampled antiskid
-    /// and steering). Default 500 Hz: the fastest rate of the step-size study
-    /// within 0.1 % of the 1 kHz reference (docs/simulator.md).
+    /// Rate of the rigid-body RK4 step (and of the truth samples, the
+    /// steering, spoilers, engines and autopilot). See `wheel_substeps`
+    /// and the step-size study in docs/simulator.md for the default.
     pub step_rate_hz: f64,
+    /// Wheel-spin, transient-slip and antiskid sub-steps per rigid-body
+    /// step (multirate scheme); 1 selects single-rate RK4 of the whole
+    /// state with the antiskid at the step rate (the study's 1 kHz
+    /// reference: `step_rate_hz = 1000`, `wheel_substeps = 1`).
+    pub wheel_substeps: u32,
     /// CG height above the runway at t = 0 (runway-normal).
     pub initial_cg_height_m: f64,
     /// Ground speed at t = 0.
@@ -204,6 +212,7 @@ impl Default for LandingConfig {
     fn default() -> Self {
         Self {
             step_rate_hz: 500.0,
+            wheel_substeps: 1,
             initial_cg_height_m: 6.4 * FT_TO_M,
             initial_ground_speed_mps: 100.0 * KT_TO_MPS,
             initial_alpha_rad: 1f64.to_radians(),
@@ -237,6 +246,12 @@ impl LandingConfig {
             }
         };
         pos("step_rate_hz", self.step_rate_hz)?;
+        if !(1..=MAX_WHEEL_SUBSTEPS).contains(&self.wheel_substeps) {
+            return Err((
+                "wheel_substeps",
+                format!("{} must be in 1..={MAX_WHEEL_SUBSTEPS}", self.wheel_substeps),
+            ));
+        }
         pos("initial_cg_height_m", self.initial_cg_height_m)?;
         if !(self.initial_ground_speed_mps.is_finite() && self.initial_ground_speed_mps >= 0.0) {
             return Err((

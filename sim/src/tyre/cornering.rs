@@ -107,3 +107,142 @@ pub fn combined_coefficients(
         lateral: mu * ry / r,
     })
 }
+
+/// The combined coefficients of one tyre on one surface with the inputs
+/// validated once, for the simulator's inner loop: the same formulas as
+/// [`combined_coefficients`] (above the static regime), plus the slope of
+/// the longitudinal coefficient with respect to slip, which the
+/// simulator's linearly implicit wheel update needs. Both come from the
+/// same three transcendental evaluations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CombinedCurve {
+    /// `mu_ref` times the tyre-pressure factor.
+    scale: f64,
+    curve: super::braking::SlipCurve,
+}
+
+/// Combined coefficients and the longitudinal slope.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CombinedWithSlope {
+    pub longitudinal: f64,
+    pub lateral: f64,
+    /// `d longitudinal / d slip_ratio` and `d lateral / d slip_ratio` at
+    /// fixed slip angle and speed.
+    pub longitudinal_slope: f64,
+    pub lateral_slope: f64,
+}
+
+impl CombinedCurve {
+    /// Validates the surface and the tyre (the errors of [`combined_coefficients`]).
+    pub fn new(surface: &Surface, tyre: &Tyre) -> Result<Self, InvalidParameter> {
+        surface.validate()?;
+        tyre.validate()?;
+        Ok(Self {
+            scale: surface.mu_ref * pressure_factor(tyre),
+            curve: THESIS_SLIP_CURVE,
+        })
+    }
+
+    /// Normalised braking curve `f(s, V)` and `df/ds`.
+    fn normalised_with_slope(&self, slip: f64, speed_mps: f64) -> (f64, f64) {
+        let c = &self.curve;
+        let s = slip.clamp(0.0, 1.0);
+        let v = speed_mps.max(0.0);
+        let e2 = (-c.c2 * s).exp();
+        let adhesion = c.c1 * (1.0 - e2) - c.c3 * s;
+        let d_adhesion = c.c1 * c.c2 * e2 - c.c3;
+        let sliding = (s * v / c.sliding_speed_scale_mps).powf(c.sliding_exponent);
+        let d_sliding = if s > 0.0 {
+            c.sliding_exponent * sliding / s
+        } else {
+            0.0
+        };
+        let e = (-sliding).exp();
+        let f = adhesion * e;
+        if f > 0.0 {
+            (f, (d_adhesion - adhesion * d_sliding) * e)
+        } else {
+            (0.0, 0.0)
+        }
+    }
+
+    /// Coefficients at slip ratio `slip_ratio` (0..1), slip angle (within
+    /// [`MAX_SLIP_ANGLE_RAD`]) and speed (at or above the static speed;
+    /// below it the caller uses [`combined_coefficients`]).
+    pub fn coefficients_with_slope(
+        &self,
+        slip_ratio: f64,
+        slip_angle_rad: f64,
+        speed_mps: f64,
+    ) -> CombinedWithSlope {
+        let rx = slip_ratio / REFERENCE_PEAK_SLIP;
+        let ry = slip_angle_rad.tan() / PEAK_SLIP_ANGLE_RAD.tan();
+        let r = rx.hypot(ry);
+        if r == 0.0 {
+            let (_, df) = self.normalised_with_slope(0.0, speed_mps);
+            return CombinedWithSlope {
+                longitudinal: 0.0,
+                lateral: 0.0,
+                longitudinal_slope: self.scale * df,
+                lateral_slope: 0.0,
+            };
+        }
+        let unclamped = r * REFERENCE_PEAK_SLIP;
+        let equivalent_slip = unclamped.min(1.0);
+        let (f, df) = self.normalised_with_slope(equivalent_slip, speed_mps);
+        let mu = self.scale * f;
+        let (ux, uy) = (rx / r, ry / r);
+        let d_equivalent = if unclamped < 1.0 { ux } else { 0.0 };
+        // d(rx / r)/ds and d(ry / r)/ds with rx = s / S_P.
+        let d_ux = uy * uy / (r * REFERENCE_PEAK_SLIP);
+        let d_uy = -ux * uy / (r * REFERENCE_PEAK_SLIP);
+        CombinedWithSlope {
+            longitudinal: mu * ux,
+            lateral: mu * uy,
+            longitudinal_slope: self.scale * (df * d_equivalent * ux + f * d_ux),
+            lateral_slope: self.scale * (df * d_equivalent * uy + f * d_uy),
+        }
+    }
+}
+
+#[cfg(test)]
+mod fast_path_tests {
+    use super::*;
+
+    /// The fast path gives the validated function's coefficients and a
+    /// slope equal to its central difference, braking and combined.
+    #[test]
+    fn fast_path_matches_the_validated_model_and_its_slope() {
+        for surface in [Surface::dry(), Surface::wet(), Surface::snow_ice()] {
+            for tyre in [Tyre::MAIN_GEAR, Tyre::NOSE_GEAR] {
+                let fast = CombinedCurve::new(&surface, &tyre).unwrap();
+                for &v in &[0.2, 3.0, 20.0, 50.0] {
+                    for &a in &[0.0, 0.01, -0.05, 0.3] {
+                        for &s in &[0.0, 0.02, 0.1, 0.25, 0.5, 0.9] {
+                            let f = fast.coefficients_with_slope(s, a, v);
+                            let r = combined_coefficients(&surface, s, a, v, 1e4, &tyre).unwrap();
+                            assert!((f.longitudinal - r.longitudinal).abs() < 1e-12, "{s} {a} {v}");
+                            assert!((f.lateral - r.lateral).abs() < 1e-12, "{s} {a} {v}");
+                            let h = 1e-6;
+                            let lo =
+                                combined_coefficients(&surface, (s - h).max(0.0), a, v, 1e4, &tyre).unwrap();
+                            let hi = combined_coefficients(&surface, s + h, a, v, 1e4, &tyre).unwrap();
+                            let fd = (hi.longitudinal - lo.longitudinal) / (s + h - (s - h).max(0.0));
+                            let fd_y = (hi.lateral - lo.lateral) / (s + h - (s - h).max(0.0));
+                            assert!(
+                                (f.lateral_slope - fd_y).abs() < 1e-4 * (1.0 + fd_y.abs()),
+                                "{s} {a} {v}"
+                            );
+                            assert!(
+                                (f.longitudinal_slope - fd).abs() < 1e-4 * (1.0 + fd.abs()),
+                                "{} slip {s} angle {a} speed {v}: slope {} vs {fd}",
+                                surface.name,
+                                f.longitudinal_slope
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

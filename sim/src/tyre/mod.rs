@@ -27,7 +27,9 @@ pub mod rolling;
 pub mod surface;
 
 pub use braking::{braking_coefficient, BrakingFriction, BrakingRegime};
-pub use cornering::{combined_coefficients, lateral_coefficient, CombinedFriction};
+pub use cornering::{
+    combined_coefficients, lateral_coefficient, CombinedCurve, CombinedFriction, CombinedWithSlope,
+};
 pub use rolling::{rolling_resistance, RollingResistance};
 pub use surface::{Surface, UnknownSurface};
 
