@@ -29,6 +29,10 @@ pub struct AirDataContext<'a> {
     pub c_ned_runway: &'a Rotation<Runway, Ned>,
     /// Aerodynamic reference point relative to the CG.
     pub aero_reference_body_m: Vec3<Body>,
+    /// Air state to use instead of the atmosphere at the CG's height (the
+    /// multirate scheme holds it over a rigid-body step: it changes by
+    /// a few 1e-6 of itself per step on a 3 deg approach).
+    pub held_air: Option<AirState>,
 }
 
 pub fn air_data(
@@ -46,7 +50,9 @@ pub fn air_data(
         0.0
     };
     let height_ned = -(*ctx.c_ned_runway * position_runway_m).z();
-    let air = ctx.atmosphere.at_height(height_ned);
+    let air = ctx
+        .held_air
+        .unwrap_or_else(|| ctx.atmosphere.at_height(height_ned));
     AirData {
         true_airspeed_mps: tas,
         alpha_rad: v_air_b.z().atan2(v_air_b.x()),

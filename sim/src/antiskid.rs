@@ -129,6 +129,9 @@ pub struct Antiskid {
     pub direct_gain: f64,
     integral: f64,
     command: f64,
+    /// The hydraulic lag's discrete gain `1 - exp(-dt / lag)` for the last
+    /// `dt` (the simulator calls with a fixed step: one `exp` per run).
+    lag_gain: (f64, f64),
 }
 
 /// Maximum brake torque of one main wheel, N m. Estimated: enough to lock
@@ -145,6 +148,7 @@ impl Default for Antiskid {
             direct_gain: SLIP_ERROR_DIRECT_GAIN,
             integral: 0.0,
             command: 0.0,
+            lag_gain: (0.0, 0.0),
         }
     }
 }
@@ -204,7 +208,10 @@ impl Antiskid {
             self.integral = (self.integral + self.gain_per_s * error * dt).clamp(0.0, pilot);
             let demand = (self.integral + self.direct_gain * error).clamp(0.0, pilot);
             // First-order hydraulic lag (exact discretisation: stable for any dt).
-            let a = 1.0 - (-dt / HYDRAULIC_LAG_S).exp();
+            if self.lag_gain.0 != dt {
+                self.lag_gain = (dt, 1.0 - (-dt / HYDRAULIC_LAG_S).exp());
+            }
+            let a = self.lag_gain.1;
             self.command = (self.command + a * (demand - self.command)).clamp(0.0, pilot);
             (self.command, true)
         };

@@ -36,7 +36,7 @@ use crate::antiskid::{Antiskid, AntiskidInputs};
 use crate::autopilot::{ApInputs, Autopilot};
 pub use crate::gear::GearTruth;
 use crate::gear::{
-    kinematic_slip, slip_angle_rad, tyre_curve_speed_mps, BodyState, GearLeg, LegInputs, LegKinematics,
+    kinematic_slip, tan_slip_angle, tyre_curve_speed_mps, BodyState, GearLeg, LegInputs, LegKinematics,
     AIRBORNE_SLIP_RELAXATION_S,
 };
 use crate::rigid_body::{quaternion_rate, MassModel};
@@ -75,8 +75,9 @@ enum TyreForces<'a> {
     Instantaneous,
     /// Longitudinal and lateral coefficients per leg held over the step
     /// (the multirate scheme's rigid-body stages: the sub-cycled wheels'
-    /// mean coefficients); the wheel states are not differentiated.
-    Held(&'a [(f64, f64); N_GEAR]),
+    /// mean coefficients), and the air state held over the step; the wheel
+    /// states are not differentiated.
+    Held(&'a [(f64, f64); N_GEAR], crate::truth::AirState),
 }
 
 /// Linearly implicit (Rosenbrock-type, trapezoidal weight) wheel update:
@@ -84,6 +85,10 @@ enum TyreForces<'a> {
 /// A-stable, so the wheel-tyre mode (a few hundred rad/s, faster on the
 /// nose wheel at low speed) never limits the sub-step.
 const WHEEL_IMPLICIT_GAMMA: f64 = 0.5;
+/// Largest transient-slip change of one linearised wheel update; a larger
+/// one splits the sub-step (at most [`WHEEL_MAX_SPLIT`] parts).
+const WHEEL_MAX_SLIP_CHANGE: f64 = 0.02;
+const WHEEL_MAX_SPLIT: usize = 64;
 /// Below this determinant of `I - gamma h J` (a wheel far beyond the
 /// friction peak at a long sub-step) the update falls back to explicit Euler.
 const WHEEL_IMPLICIT_MIN_DET: f64 = 0.1;
@@ -703,7 +708,7 @@ impl Simulator {
                     };
                 }
             }
-            TyreForces::Held(coefficients) => {
+            TyreForces::Held(coefficients, _) => {
                 for (i, leg) in self.gear.iter().enumerate() {
                     let k = leg.kinematics(&body, if i == NOSE { u.steering_rad } else { 0.0 });
                     let (mu_x, mu_y) = coefficients[i];
@@ -720,6 +725,10 @@ impl Simulator {
                 atmosphere: &self.atmosphere,
                 c_ned_runway: &self.c_ned_runway,
                 aero_reference_body_m: self.aero_reference,
+                held_air: match tyres {
+                    TyreForces::Held(_, air) => Some(air),
+                    TyreForces::Instantaneous => None,
+                },
             },
             &c,
             pos,
@@ -933,7 +942,8 @@ impl Simulator {
                 0.0
             }
         };
-        let rr0 = [0, 1, 2].map(|i| rolling(&kin0[i], i));
+        // At the step's start the truth has just evaluated the rolling coefficient.
+        let rr0 = [0, 1, 2].map(|i| self.truth.gear[i].rolling_coefficient);
         let rr1 = [0, 1, 2].map(|i| rolling(&kin1[i], i));
         let lerp = |a: f64, b: f64, f: f64| a + (b - a) * f;
         let mut omega = [x0[WHEEL], x0[WHEEL + 1], x0[WHEEL + 2]];
@@ -983,7 +993,11 @@ impl Simulator {
             }
         }
         let u = self.controls;
-        let held = TyreForces::Held(&mean);
+        // The atmosphere at the CG's height at the step's start.
+        let air = self
+            .atmosphere
+            .at_height(-(self.c_ned_runway * v3::<Runway>(&x0, POS)).z());
+        let held = TyreForces::Held(&mean, air);
         let axpy = |a: &StateVec, k: &StateVec, s: f64| {
             let mut o = *a;
             for (oi, ki) in o.iter_mut().zip(k.iter()) {
@@ -1008,14 +1022,60 @@ impl Simulator {
         self.refresh_truth();
     }
 
-    /// One wheel sub-step of leg `i` over `h` on the given load, contact
-    /// velocity (along, across the wheel), rolling coefficient and brake
-    /// torque: the linearly implicit update of (wheel speed, transient
-    /// slip) with the exact Jacobian of the tyre curve. Returns the new
-    /// wheel speed and slip and the sub-step's mean tyre coefficients
-    /// (longitudinal, lateral) to second order.
+    /// One wheel sub-step of leg `i` over `h` (see [`Self::wheel_update`]).
+    /// Where the tyre curve's linearisation would not hold over the
+    /// sub-step, a slip change above [`WHEEL_MAX_SLIP_CHANGE`] (touchdown
+    /// spin-up, brake application), the sub-step is split into equal
+    /// parts; the mean coefficients are then the parts' average.
     #[allow(clippy::too_many_arguments)]
     fn wheel_substep(
+        &self,
+        i: usize,
+        h: f64,
+        load_n: f64,
+        vx: f64,
+        vy: f64,
+        rolling_coefficient: f64,
+        brake_torque_n_m: f64,
+        omega: f64,
+        slip: f64,
+    ) -> (f64, f64, f64, f64) {
+        let one = self.wheel_update(
+            i,
+            h,
+            load_n,
+            vx,
+            vy,
+            rolling_coefficient,
+            brake_torque_n_m,
+            omega,
+            slip,
+        );
+        let change = (one.1 - slip).abs();
+        if change <= WHEEL_MAX_SLIP_CHANGE {
+            return one;
+        }
+        let parts = ((change / WHEEL_MAX_SLIP_CHANGE).ceil() as usize).min(WHEEL_MAX_SPLIT);
+        let hp = h / parts as f64;
+        let (mut w, mut s, mut mx, mut my) = (omega, slip, 0.0, 0.0);
+        for _ in 0..parts {
+            let (w1, s1, mu_x, mu_y) =
+                self.wheel_update(i, hp, load_n, vx, vy, rolling_coefficient, brake_torque_n_m, w, s);
+            (w, s) = (w1, s1);
+            mx += mu_x / parts as f64;
+            my += mu_y / parts as f64;
+        }
+        (w, s, mx, my)
+    }
+
+    /// One linearly implicit update of leg `i`'s (wheel speed, transient
+    /// slip) over `h` on the given load, contact velocity (along, across
+    /// the wheel), rolling coefficient and brake torque, with the exact
+    /// Jacobian of the tyre curve. Returns the new wheel speed and slip and
+    /// the update's mean tyre coefficients (longitudinal, lateral) to
+    /// second order.
+    #[allow(clippy::too_many_arguments)]
+    fn wheel_update(
         &self,
         i: usize,
         h: f64,
@@ -1039,7 +1099,7 @@ impl Simulator {
         let s = slip.clamp(-1.0, 1.0);
         let c = self.curves[i].coefficients_with_slope(
             s.abs(),
-            slip_angle_rad(vx, vy),
+            tan_slip_angle(vx, vy),
             tyre_curve_speed_mps(vx, vy),
         );
         let sign = s.signum();

@@ -319,6 +319,12 @@ pub fn slip_angle_rad(vx_mps: f64, vy_mps: f64) -> f64 {
     )
 }
 
+/// Tangent of [`slip_angle_rad`] without the trigonometry.
+pub fn tan_slip_angle(vx_mps: f64, vy_mps: f64) -> f64 {
+    let max = tyre::cornering::MAX_SLIP_ANGLE_RAD.tan();
+    (vy_mps / vx_mps.abs().max(SLIP_ANGLE_MIN_SPEED_MPS)).clamp(-max, max)
+}
+
 /// Speed passed to the slip curve (see [`TYRE_CURVE_MIN_SPEED_MPS`]).
 pub fn tyre_curve_speed_mps(vx_mps: f64, vy_mps: f64) -> f64 {
     vx_mps.hypot(vy_mps).max(TYRE_CURVE_MIN_SPEED_MPS)

@@ -88,6 +88,8 @@ pub struct Summary {
     pub fdr_noise: bool,
     pub fdr_quantised: bool,
     pub step_rate_hz: f64,
+    /// Wheel and antiskid sub-steps per step (1: single-rate RK4).
+    pub wheel_substeps: u32,
     pub touchdown_time_s: f64,
     pub stop_time_s: f64,
     /// Distance along the runway from touchdown to the stop.
@@ -293,6 +295,7 @@ pub fn run_landing_with(
         fdr_noise: options.fdr.noise,
         fdr_quantised: options.fdr.quantise,
         step_rate_hz: scenario.landing.step_rate_hz,
+        wheel_substeps: scenario.landing.wheel_substeps,
         touchdown_time_s: td,
         stop_time_s: t_stop,
         stopping_distance_m: last.position_runway_m.x() - x_td,

@@ -151,6 +151,13 @@ impl Runway {
     }
 }
 
+/// Default integration scheme (docs/simulator.md, step-size study): the
+/// rigid body at 200 Hz (0.125 s, the Appendix-M frame, is 25 steps, so
+/// recorder grids fall on steps), the wheels and antiskid at 400 Hz: within
+/// 0.04 % of the 1 kHz single-rate reference on dry, wet and snow-ice.
+pub const DEFAULT_STEP_RATE_HZ: f64 = 200.0;
+pub const DEFAULT_WHEEL_SUBSTEPS: u32 = 2;
+
 /// Upper bound on `LandingConfig::wheel_substeps` (a typo guard).
 pub const MAX_WHEEL_SUBSTEPS: u32 = 1000;
 
@@ -211,8 +218,8 @@ pub struct LandingConfig {
 impl Default for LandingConfig {
     fn default() -> Self {
         Self {
-            step_rate_hz: 500.0,
-            wheel_substeps: 1,
+            step_rate_hz: DEFAULT_STEP_RATE_HZ,
+            wheel_substeps: DEFAULT_WHEEL_SUBSTEPS,
             initial_cg_height_m: 6.4 * FT_TO_M,
             initial_ground_speed_mps: 100.0 * KT_TO_MPS,
             initial_alpha_rad: 1f64.to_radians(),

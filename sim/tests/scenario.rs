@@ -34,7 +34,8 @@ brake_onset_s = 3.0
     assert_eq!(s.landing.crosswind, CrosswindProfile::Gusting);
     assert_eq!(s.landing.brake_onset_s, 3.0);
     // Unset landing fields keep the thesis's values.
-    assert_eq!(s.landing.step_rate_hz, 500.0);
+    assert_eq!(s.landing.step_rate_hz, 200.0);
+    assert_eq!(s.landing.wheel_substeps, 2);
 }
 
 #[test]

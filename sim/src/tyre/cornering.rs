@@ -119,6 +119,8 @@ pub struct CombinedCurve {
     /// `mu_ref` times the tyre-pressure factor.
     scale: f64,
     curve: super::braking::SlipCurve,
+    /// `1 / tan(PEAK_SLIP_ANGLE_RAD)`.
+    inv_tan_peak: f64,
 }
 
 /// Combined coefficients and the longitudinal slope.
@@ -140,6 +142,7 @@ impl CombinedCurve {
         Ok(Self {
             scale: surface.mu_ref * pressure_factor(tyre),
             curve: THESIS_SLIP_CURVE,
+            inv_tan_peak: 1.0 / PEAK_SLIP_ANGLE_RAD.tan(),
         })
     }
 
@@ -158,25 +161,25 @@ impl CombinedCurve {
             0.0
         };
         let e = (-sliding).exp();
-        let f = adhesion * e;
-        if f > 0.0 {
-            (f, (d_adhesion - adhesion * d_sliding) * e)
+        // `normalised` clamps a negative curve (large c3) to zero.
+        if adhesion >= 0.0 {
+            (adhesion * e, (d_adhesion - adhesion * d_sliding) * e)
         } else {
             (0.0, 0.0)
         }
     }
 
-    /// Coefficients at slip ratio `slip_ratio` (0..1), slip angle (within
-    /// [`MAX_SLIP_ANGLE_RAD`]) and speed (at or above the static speed;
-    /// below it the caller uses [`combined_coefficients`]).
+    /// Coefficients at slip ratio `slip_ratio` (0..1), the tangent of the
+    /// slip angle (within [`MAX_SLIP_ANGLE_RAD`]) and speed (at or above
+    /// the static speed; below it the caller uses [`combined_coefficients`]).
     pub fn coefficients_with_slope(
         &self,
         slip_ratio: f64,
-        slip_angle_rad: f64,
+        tan_slip_angle: f64,
         speed_mps: f64,
     ) -> CombinedWithSlope {
         let rx = slip_ratio / REFERENCE_PEAK_SLIP;
-        let ry = slip_angle_rad.tan() / PEAK_SLIP_ANGLE_RAD.tan();
+        let ry = tan_slip_angle * self.inv_tan_peak;
         let r = rx.hypot(ry);
         if r == 0.0 {
             let (_, df) = self.normalised_with_slope(0.0, speed_mps);
@@ -219,7 +222,7 @@ mod fast_path_tests {
                 for &v in &[0.2, 3.0, 20.0, 50.0] {
                     for &a in &[0.0, 0.01, -0.05, 0.3] {
                         for &s in &[0.0, 0.02, 0.1, 0.25, 0.5, 0.9] {
-                            let f = fast.coefficients_with_slope(s, a, v);
+                            let f = fast.coefficients_with_slope(s, f64::tan(a), v);
                             let r = combined_coefficients(&surface, s, a, v, 1e4, &tyre).unwrap();
                             assert!((f.longitudinal - r.longitudinal).abs() < 1e-12, "{s} {a} {v}");
                             assert!((f.lateral - r.lateral).abs() < 1e-12, "{s} {a} {v}");
