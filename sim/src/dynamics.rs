@@ -153,6 +153,8 @@ pub struct TruthSample {
     /// True accelerometer: (aero + thrust + tyre forces) / m at the CG, body axes.
     pub specific_force_body_mps2: Vec3<Body>,
     pub aero_force_body_n: Vec3<Body>,
+    /// Aerodynamic moment about the CG, body axes.
+    pub aero_moment_body_n_m: Vec3<Body>,
     pub thrust_force_body_n: Vec3<Body>,
     pub tyre_force_body_n: Vec3<Body>,
     pub tyre_moment_body_n_m: Vec3<Body>,
@@ -805,6 +807,7 @@ impl Simulator {
         };
         truth.specific_force_body_mps2 = f_b * (1.0 / self.mass.mass_kg);
         truth.aero_force_body_n = aero.force_body_n;
+        truth.aero_moment_body_n_m = aero.moment_body_n_m;
         truth.thrust_force_body_n = u.thrust_force_body_n;
         truth.tyre_force_body_n = tyre_f_b;
         truth.tyre_moment_body_n_m = tyre_m_b;

@@ -36,9 +36,13 @@ pub struct Args {
     /// Exact recorder: no quantisation to the FDR resolutions.
     #[arg(long)]
     exact: bool,
-    /// Integration rate of the simulator, hertz (default: the scenario's).
+    /// Rigid-body integration rate of the simulator, hertz (default: the scenario's, 200 Hz).
     #[arg(long, value_name = "HZ")]
     step_rate: Option<f64>,
+    /// Wheel and antiskid sub-steps per rigid-body step (default: the scenario's, 2;
+    /// 1 = single-rate RK4, with --step-rate 1000 the step study's reference).
+    #[arg(long, value_name = "N")]
+    wheel_substeps: Option<u32>,
     /// Fly a stabilised 3 deg approach from 400 ft instead of the thesis's start on the runway.
     #[arg(long)]
     approach: bool,
@@ -171,6 +175,15 @@ pub fn run(a: Args) -> Result<(), String> {
             return Err(format!("--step-rate {r}: must be between 50 and 20000 Hz"));
         }
         scenario.landing.step_rate_hz = r;
+    }
+    if let Some(n) = a.wheel_substeps {
+        if !(1..=runway_friction_sim::scenario::MAX_WHEEL_SUBSTEPS).contains(&n) {
+            return Err(format!(
+                "--wheel-substeps {n}: must be between 1 and {}",
+                runway_friction_sim::scenario::MAX_WHEEL_SUBSTEPS
+            ));
+        }
+        scenario.landing.wheel_substeps = n;
     }
     let truth = match &a.truth {
         Some(p) => TruthAircraft::from_file(p).map_err(|e| e.to_string())?,
