@@ -56,7 +56,15 @@ fn landing(surface: &str) -> &'static LandingResult {
         "wet" => &WET,
         _ => unreachable!(),
     };
-    cell.get_or_init(|| run_landing(&Aircraft::default_bizjet(), &scenario(surface), &options(), |_| {}).unwrap())
+    cell.get_or_init(|| {
+        run_landing(
+            &Aircraft::default_bizjet(),
+            &scenario(surface),
+            &options(),
+            |_| {},
+        )
+        .unwrap()
+    })
 }
 
 /// The truth sample at `time_s` (the truth has one per step from t = 0).
@@ -106,17 +114,26 @@ fn main_tyre_mu(t: &TruthSample) -> f64 {
 /// against the truth at the instant each estimate describes. The truth
 /// ripples with the antiskid's cycle (its standard deviation over full
 /// braking is printed); the estimate follows it to within the RMS below
-/// (a one-frame error in the filter's delay roughly doubles it).
+/// (tried: stamping the estimates two frames, 40 ms, early raises it to
+/// 0.0205 dry).
 #[test]
 fn instantaneous_mu_error_rms_over_full_braking() {
     // (surface, measured RMS) in docs/simulator.md; asserted at 1.25 times.
     for (surface, documented_rms) in [("dry", 0.0091), ("wet", WET_MU_RMS)] {
         let r = landing(surface);
         let pts = full_braking(r, &r.estimates);
-        assert!(pts.len() > 300, "{surface}: {} estimates in full braking", pts.len());
+        assert!(
+            pts.len() > 300,
+            "{surface}: {} estimates in full braking",
+            pts.len()
+        );
         let n = pts.len() as f64;
         let e_rms = rms(pts.iter().map(|(e, t)| e.mu_longitudinal - t.mu_true));
-        let mean_err = pts.iter().map(|(e, t)| e.mu_longitudinal - t.mu_true).sum::<f64>() / n;
+        let mean_err = pts
+            .iter()
+            .map(|(e, t)| e.mu_longitudinal - t.mu_true)
+            .sum::<f64>()
+            / n;
         let mean_true = pts.iter().map(|(_, t)| t.mu_true).sum::<f64>() / n;
         let spread = rms(pts.iter().map(|(_, t)| t.mu_true - mean_true));
         println!(
@@ -151,11 +168,17 @@ fn braking_mu_matches_the_main_gear_tyre_mu() {
         );
         // The braking coefficient is the mains', well above the aircraft's
         // (the unbraked nose wheel carries ~20 % of the load under braking).
-        assert!(mean_tyre > 1.15 * mean_aircraft, "{surface}: {mean_tyre} vs {mean_aircraft}");
+        assert!(
+            mean_tyre > 1.15 * mean_aircraft,
+            "{surface}: {mean_tyre} vs {mean_aircraft}"
+        );
         // The mean error is the aircraft file's model gap scaled to the
         // mains (+0.06 % dry, +0.28 % wet of the aircraft-level mu: 0.0003,
         // 0.0012), within 0.002.
-        assert!((mean_est - mean_tyre).abs() < 0.002, "{surface}: {mean_est} vs {mean_tyre}");
+        assert!(
+            (mean_est - mean_tyre).abs() < 0.002,
+            "{surface}: {mean_est} vs {mean_tyre}"
+        );
         assert!(e_rms < 1.25 * documented_rms, "{surface}: RMS {e_rms}");
     }
 }
@@ -179,24 +202,34 @@ fn per_gear_normal_loads_and_the_nose_share_follow_the_truth() {
             let err = rms(pts.iter().map(|(e, _)| {
                 e.gear[g].normal_load_n - truth_window_mean(r, e.time_s, |t| t.gear[g].normal_load_n)
             }));
-            println!("{surface}: {name} gear normal load RMS error {err:.0} N ({:.4} of the weight)", err / weight);
+            println!(
+                "{surface}: {name} gear normal load RMS error {err:.0} N ({:.4} of the weight)",
+                err / weight
+            );
             assert!(err < 0.01 * weight, "{surface} {name}: RMS {err} N");
         }
         let (mut dev_truth, mut dev_law) = (0.0, 0.0);
         for (e, _) in &pts {
             let share_est = e.gear[0].normal_load_n / e.total_normal_load_n;
-            let share_truth = truth_window_mean(r, e.time_s, |t| t.gear[0].normal_load_n / t.total_normal_load_n);
+            let share_truth =
+                truth_window_mean(r, e.time_s, |t| t.gear[0].normal_load_n / t.total_normal_load_n);
             let decel = -truth_window_mean(r, e.time_s, |t| t.specific_force_body_mps2.x());
             let law = static_share + decel / estimator::G0_MPS2 * h / wheelbase;
             dev_truth += (share_est - share_truth) / pts.len() as f64;
             dev_law += (share_est - law) / pts.len() as f64;
         }
         println!("{surface}: estimated nose share minus truth {dev_truth:+.4}, minus static + (a/g) h/l {dev_law:+.4}");
-        assert!(dev_truth.abs() < 0.005, "{surface}: nose share off the truth by {dev_truth}");
+        assert!(
+            dev_truth.abs() < 0.005,
+            "{surface}: nose share off the truth by {dev_truth}"
+        );
         // The law leaves out the flap pitching moment and the thrust line
         // (one-sided, see tests/gear_loads.rs): the estimator, which models
         // both, sits above it by about as much as the truth does.
-        assert!((0.0..0.025).contains(&dev_law), "{surface}: nose share off the law by {dev_law}");
+        assert!(
+            (0.0..0.025).contains(&dev_law),
+            "{surface}: nose share off the law by {dev_law}"
+        );
     }
 }
 
@@ -239,11 +272,9 @@ fn external_aero_from_the_truth_removes_the_model_gap() {
     let truth = r.summary.mu_true_mean_full_braking;
     let err_file = mean(&r.estimates) / truth - 1.0;
     let err_ext = mean(&estimates) / truth - 1.0;
-    let e_rms = rms(
-        full_braking(r, &estimates)
-            .iter()
-            .map(|(e, t)| e.mu_longitudinal - t.mu_true),
-    );
+    let e_rms = rms(full_braking(r, &estimates)
+        .iter()
+        .map(|(e, t)| e.mu_longitudinal - t.mu_true));
     println!(
         "wet: full-braking error with the aircraft file {:+.3} %, with the truth's aero supplied {:+.3} % (pointwise RMS {e_rms:.5}, with the file {WET_MU_RMS})",
         100.0 * err_file,
