@@ -1,5 +1,6 @@
-//! One full landing (the thesis's dry landing to the stop) at the
-//! scenario's default rate (1 kHz RK4) and at the 1 kHz reference, truth
+//! One full landing (the thesis's dry landing to the stop) with the
+//! scenario's default scheme (200 Hz rigid body, wheels and antiskid
+//! sub-stepped twice) and with the 1 kHz single-rate RK4 reference, truth
 //! alone and with recorder and estimator; and a batch of 100 landings over
 //! all cores (`run_batch`). The figure of merit is CPU time per simulated
 //! second (printed after the run for the truth alone).
@@ -25,8 +26,10 @@ fn bench(c: &mut Criterion) {
     let ac = Aircraft::default_bizjet();
     let sc = Scenario::thesis(Surface::dry());
     let default_hz = sc.landing.step_rate_hz;
+    let scheme = format!("{default_hz:.0}hz_x{}", sc.landing.wheel_substeps);
     let mut reference = sc.clone();
     reference.landing.step_rate_hz = REFERENCE_RATE_HZ;
+    reference.landing.wheel_substeps = 1;
     let truth = TruthAircraft::default_bizjet();
     let sim_s = simulate(&truth, &sc);
     let opts = RunOptions {
@@ -35,22 +38,19 @@ fn bench(c: &mut Criterion) {
     };
     let mut g = c.benchmark_group("landing");
     g.sample_size(10);
-    g.bench_function(format!("dry_truth_only_default_{default_hz:.0}hz"), |b| {
+    g.bench_function(format!("dry_truth_only_default_{scheme}"), |b| {
         b.iter(|| black_box(simulate(&truth, &sc)))
     });
-    g.bench_function(
-        format!("dry_truth_fdr_estimator_default_{default_hz:.0}hz"),
-        |b| b.iter(|| black_box(run_landing(&ac, &sc, &opts, |_| {}).unwrap().summary.stop_time_s)),
-    );
-    if default_hz != REFERENCE_RATE_HZ {
-        g.bench_function("dry_truth_only_reference_1khz", |b| {
-            b.iter(|| black_box(simulate(&truth, &reference)))
-        });
-    }
+    g.bench_function(format!("dry_truth_fdr_estimator_default_{scheme}"), |b| {
+        b.iter(|| black_box(run_landing(&ac, &sc, &opts, |_| {}).unwrap().summary.stop_time_s))
+    });
+    g.bench_function("dry_truth_only_reference_1khz_single_rate", |b| {
+        b.iter(|| black_box(simulate(&truth, &reference)))
+    });
     g.finish();
     let mut g = c.benchmark_group("batch");
     g.sample_size(10);
-    g.bench_function(format!("dry_100_landings_all_cores_{default_hz:.0}hz"), |b| {
+    g.bench_function(format!("dry_100_landings_all_cores_{scheme}"), |b| {
         b.iter(|| black_box(run_batch(&ac, &sc, &opts, 100, 1, &|| {}).unwrap().len()))
     });
     g.finish();
@@ -62,7 +62,7 @@ fn bench(c: &mut Criterion) {
     }
     let per = t0.elapsed().as_secs_f64() / n as f64;
     println!(
-        "landing: {sim_s:.2} simulated s at {default_hz:.0} Hz in {:.1} ms per landing = {:.3} ms per simulated s",
+        "landing: {sim_s:.2} simulated s with {scheme} in {:.1} ms per landing = {:.3} ms per simulated s",
         per * 1e3,
         per * 1e3 / sim_s
     );

@@ -11,7 +11,7 @@
 
 use estimator::Aircraft;
 use runway_friction_sim::tyre::Surface;
-use runway_friction_sim::{run_landing, RunOptions, Scenario, Simulator, Summary, TruthAircraft};
+use runway_friction_sim::{run_landing, FdrConfig, RunOptions, Scenario, Simulator, Summary, TruthAircraft};
 use std::time::Instant;
 
 fn summary(ac: &Aircraft, sc: &Scenario) -> Summary {
@@ -20,6 +20,24 @@ fn summary(ac: &Aircraft, sc: &Scenario) -> Summary {
         ..RunOptions::default()
     };
     run_landing(ac, sc, &opts, |_| {}).expect("landing").summary
+}
+
+/// Mean estimated mu in full braking with an exact 50 Hz recorder (no
+/// quantisation: the Appendix-M estimate moves in quanta when a recorded
+/// pitch value flips a resolution step, this one converges smoothly).
+fn exact_estimate(ac: &Aircraft, sc: &Scenario) -> f64 {
+    let mut fdr = FdrConfig::high_rate(50.0);
+    fdr.quantise = false;
+    fdr.record_aero_height = true;
+    let opts = RunOptions {
+        fdr,
+        keep_truth: false,
+        ..RunOptions::default()
+    };
+    run_landing(ac, sc, &opts, |_| {})
+        .expect("landing")
+        .summary
+        .mu_est_mean_full_braking
 }
 
 /// CPU (wall, single thread) milliseconds per simulated second of the truth alone.
@@ -52,32 +70,34 @@ fn main() {
         vec![
             (500.0, 1),
             (250.0, 1),
-            (250.0, 2),
-            (250.0, 4),
+            (200.0, 1),
+            (200.0, 2),
+            (200.0, 3),
             (200.0, 5),
-            (125.0, 4),
+            (160.0, 5),
             (125.0, 8),
-            (100.0, 5),
             (100.0, 10),
         ]
     } else {
         schemes
     };
     let ac = Aircraft::default_bizjet();
-    println!("surface   body_hz x substeps  d_stop_%   d_mu_true_fb_%  d_mu_est_fb_%  ms_per_sim_s");
+    println!("surface   body_hz x substeps  d_stop_%   d_mu_true_fb_%  d_mu_est_fb_%  d_mu_est_exact50_%  ms_per_sim_s");
     for surface in [Surface::dry(), Surface::wet(), Surface::snow_ice()] {
         let mut sc = Scenario::thesis(surface.clone());
         sc.landing.step_rate_hz = 1000.0;
         sc.landing.wheel_substeps = 1;
         let r = summary(&ac, &sc);
+        let r_exact = exact_estimate(&ac, &sc);
         println!(
-            "{:<9} {:>7.0} x {:<3}  (reference: {:.2} m, mu_true {:.5}, mu_est {:.5})  {:.3}",
+            "{:<9} {:>7.0} x {:<3}  (reference: {:.2} m, mu_true {:.5}, mu_est {:.5}, exact 50 Hz {:.5})  {:.3}",
             surface.name,
             1000.0,
             1,
             r.stopping_distance_m,
             r.mu_true_mean_full_braking,
             r.mu_est_mean_full_braking,
+            r_exact,
             truth_ms_per_sim_s(&sc)
         );
         for &(hz, n) in &schemes {
@@ -86,13 +106,14 @@ fn main() {
             let s = summary(&ac, &sc);
             let rel = |a: f64, b: f64| 100.0 * (a - b) / b;
             println!(
-                "{:<9} {:>7.0} x {:<3}  {:>+8.4}   {:>+13.4}  {:>+13.4}  {:.3}",
+                "{:<9} {:>7.0} x {:<3}  {:>+8.4}   {:>+13.4}  {:>+13.4}  {:>+17.4}   {:.3}",
                 surface.name,
                 hz,
                 n,
                 rel(s.stopping_distance_m, r.stopping_distance_m),
                 rel(s.mu_true_mean_full_braking, r.mu_true_mean_full_braking),
                 rel(s.mu_est_mean_full_braking, r.mu_est_mean_full_braking),
+                rel(exact_estimate(&ac, &sc), r_exact),
                 truth_ms_per_sim_s(&sc)
             );
         }

@@ -8,7 +8,7 @@ estimator in-process, exactly what `runway-mu land --in-process` runs), timed
 around the landing only (no process start-up), best of the repeats. Prints both
 and the ratio (> 1: we are faster).
 
-Usage: python tests/bench/bench_jsbsim.py PATH/TO/landing_speed [repeats] [step rate Hz]
+Usage: python tests/bench/bench_jsbsim.py PATH/TO/landing_speed [repeats] [step rate Hz] [wheel sub-steps]
 (scripts/bench-jsbsim.sh installs jsbsim==1.3.3 in the test venv and builds
 the release example first.)
 """
@@ -58,23 +58,27 @@ def _jsbsim_run():
     return 1000.0 * cpu / fdm.get_sim_time(), fdm.get_sim_time()
 
 
-def ours_ms_per_sim_s(exe, repeats, rate):
+def ours_ms_per_sim_s(exe, repeats, rate, substeps):
     cmd = [exe, str(repeats), "--surface", "wet"]
     if rate is not None:
         cmd += ["--rate", rate]
+    if substeps is not None:
+        cmd += ["--substeps", substeps]
     out = subprocess.run(cmd, check=True, capture_output=True, text=True)
     s = json.loads(out.stdout)
-    return s["ms_per_sim_s"], s["stop_time_s"], s["step_rate_hz"]
+    return s["ms_per_sim_s"], s["stop_time_s"], s["step_rate_hz"], s["wheel_substeps"]
 
 
 def main():
     exe = sys.argv[1]
     repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 5
     rate = sys.argv[3] if len(sys.argv) > 3 else None
+    substeps = sys.argv[4] if len(sys.argv) > 4 else None
     j = min(jsbsim_ms_per_sim_s()[0] for _ in range(repeats))
-    o, sim_s, rate = ours_ms_per_sim_s(exe, repeats, rate)
+    o, sim_s, rate, substeps = ours_ms_per_sim_s(exe, repeats, rate, substeps)
     print(f"JSBSim {jsbsim.__version__} 737 runway script, {JSBSIM_RATE_HZ:.0f} Hz: {j:.3f} ms CPU per simulated s")
-    print(f"our landing (wet, {sim_s:.1f} s, {rate:.0f} Hz RK4, FDR + estimator in-process): {o:.3f} ms per simulated s")
+    scheme = f"{rate:.0f} Hz RK4" if substeps == 1 else f"{rate:.0f} Hz RK4 rigid body, wheels x {substeps}"
+    print(f"our landing (wet, {sim_s:.1f} s, {scheme}, FDR + estimator in-process): {o:.3f} ms per simulated s")
     print(f"speed ratio (JSBSim time / ours): {j / o:.2f}")
 
 
