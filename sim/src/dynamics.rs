@@ -923,8 +923,8 @@ impl Simulator {
         // the derivative at its start: only the legs' kinematics (loads and
         // contact velocities) are interpolated between the two.
         let mut xp = x0;
-        for i in 0..WHEEL {
-            xp[i] += big_h * self.dx_truth[i];
+        for (p, d) in xp[..WHEEL].iter_mut().zip(&self.dx_truth[..WHEEL]) {
+            *p += big_h * d;
         }
         let kin0 = self.leg_kinematics(&x0, steering);
         let kin1 = self.leg_kinematics(&xp, steering);
