@@ -7,7 +7,7 @@
 //! during full braking, and the CPU time per simulated second of the truth
 //! alone.
 //!
-//! `cargo run --release -p runway-friction-sim --example step_study [RATExN ...]`
+//! `cargo run --release -p runway-friction-sim --example step_study [--approach] [RATExN ...]`
 
 use estimator::Aircraft;
 use runway_friction_sim::tyre::Surface;
@@ -65,7 +65,14 @@ fn parse_scheme(a: &str) -> (f64, u32) {
 }
 
 fn main() {
-    let schemes: Vec<(f64, u32)> = std::env::args().skip(1).map(|a| parse_scheme(&a)).collect();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    // `--approach`: the landings fly the 3 deg approach from 400 ft first.
+    let approach = args.iter().any(|a| a == "--approach");
+    let schemes: Vec<(f64, u32)> = args
+        .iter()
+        .filter(|a| *a != "--approach")
+        .map(|a| parse_scheme(a))
+        .collect();
     let schemes = if schemes.is_empty() {
         vec![
             (500.0, 1),
@@ -85,6 +92,9 @@ fn main() {
     println!("surface   body_hz x substeps  d_stop_%   d_mu_true_fb_%  d_mu_est_fb_%  d_mu_est_exact50_%  ms_per_sim_s");
     for surface in [Surface::dry(), Surface::wet(), Surface::snow_ice()] {
         let mut sc = Scenario::thesis(surface.clone());
+        if approach {
+            sc.landing.approach = Some(Default::default());
+        }
         sc.landing.step_rate_hz = 1000.0;
         sc.landing.wheel_substeps = 1;
         let r = summary(&ac, &sc);

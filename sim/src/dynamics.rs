@@ -27,9 +27,14 @@
 //! then an oscillator of bounded frequency (a few hundred rad/s) that RK4
 //! integrates at 1 kHz with a converged result (see docs/simulator.md).
 //!
-//! Integration: classical fixed-step RK4, controls (brake torque, steering,
-//! spoilers, thrust) held over each step (the antiskid and the steering law
-//! are sampled controllers running at the step rate).
+//! Integration (docs/simulator.md, "Integration scheme"): by default
+//! multirate, the rigid body by fixed-step RK4 at the step rate with the
+//! wheels' spin, transient slip and the antiskid sub-cycled
+//! `wheel_substeps` times per step by a linearly implicit update
+//! ([`Simulator::step`]); with one sub-step, classical RK4 of the whole
+//! state. Controls (brake torque, steering, spoilers, thrust) are held over
+//! each (sub-)step: the antiskid and the steering law are sampled
+//! controllers.
 
 use crate::air_data::{air_data, AirDataContext};
 use crate::antiskid::{Antiskid, AntiskidInputs};
