@@ -58,8 +58,7 @@ impl Table1 {
             return ys[n - 1];
         }
         // Tables are short (under 16 points): a linear scan beats a bisection.
-        // First breakpoint above x (binary search; x is inside the range here).
-        let i = xs.partition_point(|&b| b <= x).min(n - 1);
+        let i = xs.iter().position(|&b| b > x).unwrap_or(n - 1);
         let (x0, x1, y0, y1) = (xs[i - 1], xs[i], ys[i - 1], ys[i]);
         y0 + (y1 - y0) * (x - x0) / (x1 - x0)
     }
