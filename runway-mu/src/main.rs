@@ -32,6 +32,8 @@ enum Command {
     /// Many landings of one scenario over all cores (seeds derived from --seed and the run
     /// index; identical results whatever --jobs), one summary row per run.
     Batch(cmd::batch::Args),
+    /// The thesis's analyses: estimation, rate-sweep, sensitivity, monte-carlo, report (tables, plots, JSON).
+    Analyze(cmd::analyze::Args),
 }
 
 fn main() -> ExitCode {
@@ -53,6 +55,7 @@ fn main() -> ExitCode {
         Command::FrictionCurves(a) => cmd::friction_curves::run(a),
         Command::Estimate(a) => cmd::estimate::run(*a),
         Command::Batch(a) => cmd::batch::run(a),
+        Command::Analyze(a) => cmd::analyze::run(a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
