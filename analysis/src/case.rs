@@ -197,6 +197,9 @@ pub struct Score {
     pub rms_error_ground_roll: f64,
     pub mu_lateral_true_ground_roll: f64,
     pub mu_lateral_est_ground_roll: f64,
+    /// Main-gear braking mu (less the nose wheel's rolling resistance),
+    /// estimated, full-braking average: what a braking-action report uses.
+    pub mu_braking_est_full_braking: f64,
     /// Valid estimates in the full-braking phase.
     pub valid_full_braking: usize,
 }
@@ -257,6 +260,7 @@ pub fn score(run: &TruthRun, estimates: &[Estimate]) -> Score {
         rms_error_ground_roll: rms,
         mu_lateral_true_ground_roll: s.mu_lateral_true_mean_ground_roll,
         mu_lateral_est_ground_roll: mean(roll.iter().map(|e| e.mu_lateral)),
+        mu_braking_est_full_braking: mean(braking.iter().map(|e| e.mu_braking)),
         valid_full_braking: braking.len(),
     }
 }

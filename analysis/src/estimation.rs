@@ -68,6 +68,9 @@ pub struct NoiseEntry {
     pub unit: String,
 }
 
+/// (time, mu) points of one line.
+pub type Trace = Vec<(f64, f64)>;
+
 #[derive(Clone, Debug, Serialize)]
 pub struct EstimationResult {
     pub estimation_step: String,
@@ -78,7 +81,7 @@ pub struct EstimationResult {
     pub cases: Vec<Case>,
     /// Per surface (calm, no noise): (time, true mu) and (time, estimated mu).
     #[serde(skip)]
-    pub traces: Vec<(String, Vec<(f64, f64)>, Vec<(f64, f64)>)>,
+    pub traces: Vec<(String, Trace, Trace)>,
 }
 
 pub fn run(ctx: &Context, cfg: &EstimationConfig) -> Result<EstimationResult, AnalysisError> {
@@ -98,7 +101,7 @@ pub fn run(ctx: &Context, cfg: &EstimationConfig) -> Result<EstimationResult, An
             jobs.extend(cfg.noise_scales.iter().filter(|s| **s > 0.0).map(|s| (i, *s)));
         }
     }
-    let results: Vec<(Case, Option<(Vec<(f64, f64)>, Vec<(f64, f64)>)>)> = jobs
+    let results: Vec<(Case, Option<(Trace, Trace)>)> = jobs
         .par_iter()
         .map(|&(i, scale)| {
             let run = &runs[i];
@@ -204,7 +207,7 @@ impl EstimationResult {
         for c in &self.cases {
             let s = &c.score;
             let case = match (c.crosswind.as_str(), c.noise_scale) {
-                ("none", n) if n == 0.0 => "no noise (baseline)".to_string(),
+                ("none", 0.0) => "no noise (baseline)".to_string(),
                 ("none", n) => format!("white noise x{n}"),
                 (w, _) => format!("crosswind {w}"),
             };
@@ -255,15 +258,13 @@ impl EstimationResult {
         w.files.extend(tables[1].write(dir, "noise")?);
         w.tables = tables;
         let mut series = Vec::new();
-        for (s, truth, est) in &self.traces {
-            series.push(Series {
-                name: format!("{s} true"),
-                points: truth.clone(),
-            });
-            series.push(Series {
-                name: format!("{s} estimated"),
-                points: est.clone(),
-            });
+        for (i, (s, truth, est)) in self.traces.iter().enumerate() {
+            let mut t = Series::new(format!("{s} true"), truth.clone(), i);
+            t.width = 1;
+            series.push(t);
+            let mut e = Series::new(format!("{s} estimated"), est.clone(), i);
+            e.width = 3;
+            series.push(e);
         }
         if !series.is_empty() {
             let p = LinePlot {
@@ -273,6 +274,8 @@ impl EstimationResult {
                 series,
                 log10_x: false,
                 markers: false,
+                // The touchdown and brake-release spikes of the truth would squash the rest.
+                y_range: Some((-0.1, 0.8)),
             };
             w.files.extend(line_plot(dir, "mu_time", &p)?);
             w.plots

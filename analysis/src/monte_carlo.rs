@@ -113,6 +113,7 @@ pub struct MonteCarloResult {
     /// Wall time of the surfaces' nominal simulations.
     pub simulate_wall_s: f64,
     pub threads: usize,
+    pub bins: usize,
     pub run_detail: Vec<Run>,
 }
 
@@ -202,46 +203,43 @@ pub fn run(ctx: &Context, cfg: &MonteCarloConfig) -> Result<MonteCarloResult, An
     let simulate_wall_s = t0.elapsed().as_secs_f64();
 
     let t1 = Instant::now();
-    let estimate_one =
-        |index: usize, surface: usize, errors: &[(Param, f64)]| -> Result<f64, AnalysisError> {
-            let (run, frames_i): (std::borrow::Cow<TruthRun>, std::borrow::Cow<[FdrSample]>) =
-                if cfg.resimulate {
-                    let opts = RunOptions {
-                        fdr: cfg.fdr.clone(),
-                        seed: cfg.seed,
-                        keep_truth: false,
-                        estimator: ctx.estimator.clone(),
-                        truth: ctx.truth.clone(),
-                    };
-                    let r = run_landing(&ctx.aircraft, &truth[surface].scenario, &opts, |_| {})?;
-                    let fr: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();
-                    let tr = TruthRun {
-                        scenario: truth[surface].scenario.clone(),
-                        seed: cfg.seed,
-                        truth: Vec::new(),
-                        summary: r.summary,
-                    };
-                    (std::borrow::Cow::Owned(tr), std::borrow::Cow::Owned(fr))
-                } else {
-                    (
-                        std::borrow::Cow::Borrowed(&truth[surface]),
-                        std::borrow::Cow::Borrowed(&frames[surface][..]),
-                    )
-                };
-            let _ = index;
-            let (a, fr) = perturbed(&ctx.aircraft, &frames_i, errors);
-            let est = ctx
-                .step
-                .estimate(&a, &ctx.estimator_config(&run, &cfg.fdr)?, &fr)?;
-            Ok(score(&run, &est).mu_est_full_braking)
+    let estimate_one = |surface: usize, errors: &[(Param, f64)]| -> Result<f64, AnalysisError> {
+        let (run, frames_i): (std::borrow::Cow<TruthRun>, std::borrow::Cow<[FdrSample]>) = if cfg.resimulate {
+            let opts = RunOptions {
+                fdr: cfg.fdr.clone(),
+                seed: cfg.seed,
+                keep_truth: false,
+                estimator: ctx.estimator.clone(),
+                truth: ctx.truth.clone(),
+            };
+            let r = run_landing(&ctx.aircraft, &truth[surface].scenario, &opts, |_| {})?;
+            let fr: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();
+            let tr = TruthRun {
+                scenario: truth[surface].scenario.clone(),
+                seed: cfg.seed,
+                truth: Vec::new(),
+                summary: r.summary,
+            };
+            (std::borrow::Cow::Owned(tr), std::borrow::Cow::Owned(fr))
+        } else {
+            (
+                std::borrow::Cow::Borrowed(&truth[surface]),
+                std::borrow::Cow::Borrowed(&frames[surface][..]),
+            )
         };
+        let (a, fr) = perturbed(&ctx.aircraft, &frames_i, errors);
+        let est = ctx
+            .step
+            .estimate(&a, &ctx.estimator_config(&run, &cfg.fdr)?, &fr)?;
+        Ok(score(&run, &est).mu_est_full_braking)
+    };
     let run_detail: Vec<Run> = (0..cfg.runs)
         .into_par_iter()
         .map(|index| {
             let errors = draw_errors(cfg.seed, index, cfg.params.len(), cfg.sigma, cfg.bound);
             let pairs: Vec<(Param, f64)> = cfg.params.iter().copied().zip(errors.iter().copied()).collect();
             let mu: Vec<f64> = (0..truth.len())
-                .map(|s| estimate_one(index, s, &pairs))
+                .map(|s| estimate_one(s, &pairs))
                 .collect::<Result<_, _>>()?;
             let change = mu.iter().zip(&nominal).map(|(m, n)| (m - n) / n).collect();
             Ok(Run {
@@ -303,6 +301,7 @@ pub fn run(ctx: &Context, cfg: &MonteCarloConfig) -> Result<MonteCarloResult, An
         landings_wall_s,
         simulate_wall_s,
         threads: rayon::current_num_threads(),
+        bins: cfg.bins,
         run_detail,
     })
 }
@@ -404,7 +403,7 @@ impl MonteCarloResult {
                     )
                 })
                 .collect(),
-            bins: 30,
+            bins: self.bins,
         };
         w.files.extend(histogram(dir, "histogram", &h)?);
         w.plots.push((

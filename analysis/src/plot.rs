@@ -34,6 +34,22 @@ fn ensure_font() -> Result<(), AnalysisError> {
 pub struct Series {
     pub name: String,
     pub points: Vec<(f64, f64)>,
+    /// Palette index (series sharing one colour, e.g. true and estimated).
+    pub color: usize,
+    /// Line width in pixels.
+    pub width: u32,
+}
+
+impl Series {
+    /// A 2-pixel line in palette colour `color`.
+    pub fn new(name: impl Into<String>, points: Vec<(f64, f64)>, color: usize) -> Self {
+        Self {
+            name: name.into(),
+            points,
+            color,
+            width: 2,
+        }
+    }
 }
 
 /// A line plot.
@@ -47,6 +63,8 @@ pub struct LinePlot {
     pub log10_x: bool,
     /// Mark each point with a dot.
     pub markers: bool,
+    /// Fixed y range (values outside are clamped to it); automatic when None.
+    pub y_range: Option<(f64, f64)>,
 }
 
 /// A histogram of several samples over common bins.
@@ -101,7 +119,8 @@ where
         })
         .collect();
     let all = || pts.iter().flatten();
-    let (Some((x0, x1)), Some((y0, y1))) = (range(all().map(|p| p.0)), range(all().map(|p| p.1))) else {
+    let y_auto = p.y_range.or_else(|| range(all().map(|p| p.1)));
+    let (Some((x0, x1)), Some((y0, y1))) = (range(all().map(|p| p.0)), y_auto) else {
         return Err(AnalysisError::Invalid(format!(
             "plot {}: no finite point to draw",
             path.display()
@@ -116,7 +135,9 @@ where
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(&e)?;
     let log = p.log10_x;
-    let fmt_x = move |v: &f64| if log { sig(10f64.powf(*v), 2) } else { sig(*v, 3) };
+    let (sx, sy) = (x1 - x0, y1 - y0);
+    let fmt_x = move |v: &f64| if log { sig(10f64.powf(*v), 2) } else { tick(*v, sx) };
+    let fmt_y = move |v: &f64| tick(*v, sy);
     chart
         .configure_mesh()
         .x_desc(&p.x_label)
@@ -124,19 +145,25 @@ where
         .label_style((FAMILY, 15))
         .axis_desc_style((FAMILY, 17))
         .x_label_formatter(&fmt_x)
-        .y_label_formatter(&|v: &f64| sig(*v, 3))
+        .y_label_formatter(&fmt_y)
         .draw()
         .map_err(&e)?;
-    for (i, (s, pts)) in p.series.iter().zip(&pts).enumerate() {
-        let color = Palette99::pick(i).to_rgba();
+    for (s, pts) in p.series.iter().zip(&pts) {
+        let color = Palette99::pick(s.color).to_rgba();
+        let width = s.width.max(1);
+        let clamped = pts.iter().map(|&(x, y)| (x, y.clamp(y0, y1)));
         chart
-            .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
+            .draw_series(LineSeries::new(clamped, color.stroke_width(width)))
             .map_err(&e)?
             .label(s.name.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], color.stroke_width(2)));
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], color.stroke_width(width)));
         if p.markers {
             chart
-                .draw_series(pts.iter().map(|&q| Circle::new(q, 3, color.filled())))
+                .draw_series(
+                    pts.iter()
+                        .filter(|q| q.1 >= y0 && q.1 <= y1)
+                        .map(|&q| Circle::new(q, 3, color.filled())),
+                )
                 .map_err(&e)?;
         }
     }
@@ -195,20 +222,25 @@ where
         .y_desc("runs")
         .label_style((FAMILY, 15))
         .axis_desc_style((FAMILY, 17))
-        .x_label_formatter(&|v: &f64| sig(*v, 3))
+        .x_label_formatter(&|v: &f64| tick(*v, x1 - x0))
         .y_label_formatter(&|v: &f64| format!("{v:.0}"))
         .draw()
         .map_err(&e)?;
     for (i, ((name, _), c)) in h.samples.iter().zip(&counts).enumerate() {
         let color = Palette99::pick(i).to_rgba();
+        // The outline of the bars as one step line, so several samples stay readable.
+        let mut outline = vec![(x0, 0.0)];
+        for (b, n) in c.iter().enumerate() {
+            let xa = x0 + b as f64 * width;
+            outline.push((xa, *n as f64));
+            outline.push((xa + width, *n as f64));
+        }
+        outline.push((x1, 0.0));
         chart
-            .draw_series(c.iter().enumerate().filter(|(_, n)| **n > 0).map(|(b, n)| {
-                let xa = x0 + b as f64 * width;
-                Rectangle::new([(xa, 0.0), (xa + width, *n as f64)], color.mix(0.45).filled())
-            }))
+            .draw_series(LineSeries::new(outline, color.stroke_width(2)))
             .map_err(&e)?
             .label(name.as_str())
-            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 16, y + 6)], color.mix(0.45).filled()));
+            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 16, y + 6)], color.filled()));
     }
     chart
         .configure_series_labels()
@@ -220,6 +252,18 @@ where
         .map_err(&e)?;
     root.present().map_err(&e)?;
     Ok(())
+}
+
+/// A tick label with as many decimals as an axis spanning `span` needs.
+fn tick(v: f64, span: f64) -> String {
+    let decimals = (2 - span.abs().max(1e-12).log10().floor() as i64).clamp(0, 8) as usize;
+    let s = format!("{v:.decimals$}");
+    // "-0.00" is zero.
+    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        s.trim_start_matches('-').to_string()
+    } else {
+        s
+    }
 }
 
 /// Write `DIR/STEM.png` and `DIR/STEM.svg`; returns both paths.

@@ -32,6 +32,8 @@ pub struct RateSweepConfig {
     pub seed: u64,
     /// The thresholds of the lowest usable rate (fractions).
     pub thresholds: Vec<f64>,
+    /// Add the recorder's seeded white noise (off: the rate is the only change).
+    pub noise: bool,
 }
 
 impl Default for RateSweepConfig {
@@ -41,6 +43,7 @@ impl Default for RateSweepConfig {
             rates_hz: vec![50.0, 40.0, 25.0, 20.0, 16.0, 10.0, 8.0, 5.0, 4.0, 2.0, 1.0, 0.5],
             seed: 1,
             thresholds: vec![0.01, 0.05],
+            noise: false,
         }
     }
 }
@@ -69,6 +72,7 @@ pub struct Lowest {
 #[derive(Clone, Debug, Serialize)]
 pub struct RateSweepResult {
     pub estimation_step: String,
+    pub noise: bool,
     pub reference_rate_hz: f64,
     pub points: Vec<Point>,
     pub lowest: Vec<Lowest>,
@@ -96,7 +100,9 @@ pub fn run(ctx: &Context, cfg: &RateSweepConfig) -> Result<RateSweepResult, Anal
         .par_iter()
         .map(|&(i, rate, filtered)| {
             let run = &runs[i];
-            let fdr = FdrConfig::high_rate(rate);
+            let mut fdr = FdrConfig::high_rate(rate);
+            fdr.noise = cfg.noise;
+            fdr.seed = cfg.seed;
             let frames = ctx.record(run, &fdr)?;
             let mut ec = ctx.estimator_config(run, &fdr)?;
             if !filtered {
@@ -142,6 +148,7 @@ pub fn run(ctx: &Context, cfg: &RateSweepConfig) -> Result<RateSweepResult, Anal
     }
     Ok(RateSweepResult {
         estimation_step: ctx.step.name(),
+        noise: cfg.noise,
         reference_rate_hz: rates[0],
         points,
         lowest,
@@ -170,8 +177,9 @@ impl RateSweepResult {
     pub fn tables(&self, thesis: &ThesisFigures) -> Vec<Table> {
         let mut t = Table::new(
             format!(
-                "Change in average estimated mu against recorder rate (reference {} Hz, same filter setting)",
-                self.reference_rate_hz
+                "Change in average estimated mu against recorder rate (reference {} Hz, same filter setting, {})",
+                self.reference_rate_hz,
+                if self.noise { "with recorder noise" } else { "no noise" }
             ),
             &[
                 "surface",
@@ -222,17 +230,19 @@ impl RateSweepResult {
         let mut surfaces: Vec<&str> = self.points.iter().map(|p| p.surface.as_str()).collect();
         surfaces.dedup();
         let mut series = Vec::new();
-        for s in &surfaces {
+        for (i, s) in surfaces.iter().enumerate() {
             for filtered in [true, false] {
-                series.push(Series {
-                    name: format!("{s}, {} filters", if filtered { "with" } else { "without" }),
-                    points: self
-                        .points
+                let mut line = Series::new(
+                    format!("{s}, {} filters", if filtered { "with" } else { "without" }),
+                    self.points
                         .iter()
                         .filter(|p| p.surface == *s && p.filtered == filtered)
                         .map(|p| (p.rate_hz, 100.0 * p.change_full_braking))
                         .collect(),
-                });
+                    i,
+                );
+                line.width = if filtered { 3 } else { 1 };
+                series.push(line);
             }
         }
         let p = LinePlot {
@@ -245,6 +255,7 @@ impl RateSweepResult {
             series,
             log10_x: true,
             markers: true,
+            y_range: None,
         };
         w.files.extend(line_plot(dir, "rate_sweep", &p)?);
         w.plots.push((

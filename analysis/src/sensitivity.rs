@@ -67,6 +67,10 @@ pub struct Point {
     /// Relative change of the full-braking average from the unperturbed estimate.
     pub change_full_braking: f64,
     pub change_ground_roll: f64,
+    /// Relative change of the main-gear braking mu (full braking): the load
+    /// split between nose and mains (CG, wheelbase, moments, inertia) moves
+    /// this one, not the aircraft-level mu.
+    pub change_braking: f64,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -86,6 +90,8 @@ pub struct ParamSummary {
     pub rank: usize,
     /// Largest |change| over every error and surface (full braking).
     pub max_abs_change: f64,
+    /// The same for the main-gear braking mu.
+    pub max_abs_change_braking: f64,
     pub slopes: Vec<SurfaceSlope>,
     /// Largest error within which the change stays under the threshold on
     /// every surface; None when even the largest error tried does.
@@ -172,7 +178,7 @@ pub fn accuracy_needed(curve: &[(f64, f64)], threshold: f64) -> Option<f64> {
         pts.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut prev = (0.0, 0.0);
         for p in pts {
-            if !(p.1 <= threshold) {
+            if p.1.is_nan() || p.1 > threshold {
                 let a = if p.1.is_finite() && p.1 > prev.1 {
                     prev.0 + (threshold - prev.1) / (p.1 - prev.1) * (p.0 - prev.0)
                 } else {
@@ -249,6 +255,8 @@ pub fn run(ctx: &Context, cfg: &SensitivityConfig) -> Result<SensitivityResult, 
                 mu_est_ground_roll: s.mu_est_ground_roll,
                 change_full_braking: (s.mu_est_full_braking - n.mu_est_full_braking) / n.mu_est_full_braking,
                 change_ground_roll: (s.mu_est_ground_roll - n.mu_est_ground_roll) / n.mu_est_ground_roll,
+                change_braking: (s.mu_braking_est_full_braking - n.mu_braking_est_full_braking)
+                    / n.mu_braking_est_full_braking,
             })
         })
         .collect::<Result<_, AnalysisError>>()?;
@@ -303,7 +311,19 @@ pub fn run(ctx: &Context, cfg: &SensitivityConfig) -> Result<SensitivityResult, 
                     .fold(0.0, f64::max);
                 worst.push((*f, w));
             }
+            let max_abs_change_braking = points
+                .iter()
+                .filter(|p| p.param == param)
+                .map(|p| {
+                    if p.change_braking.is_finite() {
+                        p.change_braking.abs()
+                    } else {
+                        f64::INFINITY
+                    }
+                })
+                .fold(0.0, f64::max);
             Ok(ParamSummary {
+                max_abs_change_braking,
                 param,
                 name: param.name().into(),
                 description: param.description().into(),
@@ -396,6 +416,7 @@ impl SensitivityResult {
                 "mu est, full braking",
                 "change, full braking",
                 "change, ground roll",
+                "change, braking mu",
             ],
         );
         for p in &self.points {
@@ -406,6 +427,7 @@ impl SensitivityResult {
                 sig(p.mu_est_full_braking, 5),
                 pct(p.change_full_braking, 3),
                 pct(p.change_ground_roll, 3),
+                pct(p.change_braking, 3),
             ]);
         }
         let mut base = Table::new(
@@ -441,14 +463,17 @@ impl SensitivityResult {
                 .params
                 .iter()
                 .take(8)
-                .map(|p| Series {
-                    name: p.name.clone(),
-                    points: self
-                        .points
-                        .iter()
-                        .filter(|q| q.param == p.param && q.surface == s)
-                        .map(|q| (100.0 * q.fraction, 100.0 * q.change_full_braking))
-                        .collect(),
+                .enumerate()
+                .map(|(i, p)| {
+                    Series::new(
+                        p.name.clone(),
+                        self.points
+                            .iter()
+                            .filter(|q| q.param == p.param && q.surface == s)
+                            .map(|q| (100.0 * q.fraction, 100.0 * q.change_full_braking))
+                            .collect(),
+                        i,
+                    )
                 })
                 .collect();
             let stem = format!("sensitivity_{s}");
@@ -459,6 +484,7 @@ impl SensitivityResult {
                 series,
                 log10_x: false,
                 markers: true,
+                y_range: None,
             };
             w.files.extend(line_plot(dir, &stem, &p)?);
             w.plots.push((format!("Sensitivity, {s}"), stem));

@@ -11,13 +11,17 @@ pub struct Table {
     pub rows: Vec<Vec<String>>,
 }
 
-/// A number with `digits` significant digits; "n/a" for NaN.
+/// A number with `digits` significant digits; "n/a" for NaN, scientific
+/// below 1e-3, "0" below 1e-12 (round-off of an exact zero).
 pub fn sig(v: f64, digits: usize) -> String {
     if !v.is_finite() {
         return "n/a".into();
     }
-    if v == 0.0 {
+    if v.abs() < 1e-12 {
         return "0".into();
+    }
+    if v.abs() < 1e-3 {
+        return format!("{:.*e}", digits.saturating_sub(1), v);
     }
     let mag = v.abs().log10().floor() as i64;
     let decimals = (digits as i64 - 1 - mag).max(0) as usize;

@@ -83,6 +83,9 @@ struct RateArgs {
     /// Recorder rates in hertz, comma separated (default 50,40,25,20,16,10,8,5,4,2,1,0.5).
     #[arg(long, value_delimiter = ',', value_name = "HZ,...")]
     rates: Vec<f64>,
+    /// Add the recorder's seeded white noise at every rate.
+    #[arg(long)]
+    noise: bool,
 }
 
 #[derive(clap::Args, Debug)]
@@ -233,6 +236,7 @@ pub fn run(a: Args) -> Result<(), String> {
                 } else {
                     x.rates
                 },
+                noise: x.noise,
                 ..RateSweepConfig::default()
             };
             let r = with_pool(x.common.jobs, || rate_sweep::run(&ctx, &cfg))?.map_err(err)?;
