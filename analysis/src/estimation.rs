@@ -276,6 +276,7 @@ impl EstimationResult {
                 markers: false,
                 // The touchdown and brake-release spikes of the truth would squash the rest.
                 y_range: Some((-0.1, 0.8)),
+                legend: plotters::chart::SeriesLabelPosition::UpperRight,
             };
             w.files.extend(line_plot(dir, "mu_time", &p)?);
             w.plots

@@ -12,6 +12,9 @@ use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+/// Legend corner of a [`LinePlot`].
+pub use plotters::chart::SeriesLabelPosition;
+
 const FONT: &[u8] = include_bytes!("../fonts/DejaVuSans.ttf");
 const FAMILY: &str = "sans-serif";
 const SIZE: (u32, u32) = (1000, 650);
@@ -65,6 +68,8 @@ pub struct LinePlot {
     pub markers: bool,
     /// Fixed y range (values outside are clamped to it); automatic when None.
     pub y_range: Option<(f64, f64)>,
+    /// Where the legend goes (away from the data).
+    pub legend: SeriesLabelPosition,
 }
 
 /// A histogram of several samples over common bins.
@@ -172,7 +177,7 @@ where
         .label_font((FAMILY, 14))
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
+        .position(p.legend.clone())
         .draw()
         .map_err(&e)?;
     root.present().map_err(&e)?;

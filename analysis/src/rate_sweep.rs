@@ -256,6 +256,7 @@ impl RateSweepResult {
             log10_x: true,
             markers: true,
             y_range: None,
+            legend: plotters::chart::SeriesLabelPosition::LowerRight,
         };
         w.files.extend(line_plot(dir, "rate_sweep", &p)?);
         w.plots.push((

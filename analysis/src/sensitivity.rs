@@ -485,6 +485,7 @@ impl SensitivityResult {
                 log10_x: false,
                 markers: true,
                 y_range: None,
+                legend: plotters::chart::SeriesLabelPosition::LowerLeft,
             };
             w.files.extend(line_plot(dir, &stem, &p)?);
             w.plots.push((format!("Sensitivity, {s}"), stem));

@@ -84,13 +84,22 @@ impl ThesisFigures {
     }
 }
 
+/// "2.00000" -> "2", "0.562760" -> "0.56276": the figure as the thesis prints it.
+fn trim_zeros(s: String) -> String {
+    if s.contains('.') && !s.contains('e') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 impl Figure {
     /// The value with its relation, labelled as the thesis's.
     pub fn label(&self, as_percent: bool) -> String {
         let v = if as_percent {
-            format!("{} %", sig(100.0 * self.value, 3))
+            format!("{} %", trim_zeros(sig(100.0 * self.value, 6)))
         } else {
-            sig(self.value, 5)
+            trim_zeros(sig(self.value, 6))
         };
         let rel = match self.relation.as_str() {
             "=" => String::new(),

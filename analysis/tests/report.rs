@@ -5,7 +5,9 @@
 
 use runway_friction_analysis::estimation::EstimationConfig;
 use runway_friction_analysis::monte_carlo::MonteCarloConfig;
-use runway_friction_analysis::plot::{histogram, line_plot, Histogram, LinePlot, Series};
+use runway_friction_analysis::plot::{
+    histogram, line_plot, Histogram, LinePlot, Series, SeriesLabelPosition,
+};
 use runway_friction_analysis::rate_sweep::RateSweepConfig;
 use runway_friction_analysis::report::{self, ReportConfig};
 use runway_friction_analysis::sensitivity::SensitivityConfig;
@@ -114,6 +116,7 @@ fn tables_plots_and_the_thesis_file_are_valid() {
         log10_x: true,
         markers: true,
         y_range: None,
+        legend: SeriesLabelPosition::UpperRight,
     };
     line_plot(dir.path(), "p", &p).unwrap();
     let png = std::fs::read(dir.path().join("p.png")).unwrap();
