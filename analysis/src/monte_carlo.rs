@@ -374,7 +374,7 @@ impl MonteCarloResult {
                 row.push(sig(*m, 6));
                 row.push(format!("{c:.6}"));
             }
-            runs.rows.push(row);
+            runs.push(row);
         }
         vec![t, runs]
     }

@@ -369,6 +369,7 @@ impl SensitivityResult {
             "parameter".into(),
             "what a fraction f does".into(),
             "max |change|".into(),
+            "max |change| braking mu".into(),
         ];
         for s in &surfaces {
             header.push(format!("slope {s} (% per %)"));
@@ -390,7 +391,10 @@ impl SensitivityResult {
                 p.rank.to_string(),
                 p.name.clone(),
                 p.description.clone(),
-                pct(p.max_abs_change, 2),
+                pct(p.max_abs_change, 2).trim_start_matches('+').to_string(),
+                pct(p.max_abs_change_braking, 2)
+                    .trim_start_matches('+')
+                    .to_string(),
             ];
             for s in &p.slopes {
                 row.push(sig(s.slope, 3));
@@ -405,7 +409,7 @@ impl SensitivityResult {
             } else {
                 "-".into()
             });
-            rank.rows.push(row);
+            rank.push(row);
         }
         let mut pts = Table::new(
             "Change in average estimated mu per parameter error (from the unperturbed estimate)",
