@@ -202,6 +202,8 @@ pub struct Score {
     pub mu_braking_est_full_braking: f64,
     /// Valid estimates in the full-braking phase.
     pub valid_full_braking: usize,
+    /// End of the full-braking phase (the antiskid's hand-over at 25 kt), s.
+    pub full_braking_end_s: f64,
 }
 
 fn mean(v: impl Iterator<Item = f64>) -> f64 {
@@ -262,6 +264,7 @@ pub fn score(run: &TruthRun, estimates: &[Estimate]) -> Score {
         mu_lateral_est_ground_roll: mean(roll.iter().map(|e| e.mu_lateral)),
         mu_braking_est_full_braking: mean(braking.iter().map(|e| e.mu_braking)),
         valid_full_braking: braking.len(),
+        full_braking_end_s: s.full_braking_end_s,
     }
 }
 

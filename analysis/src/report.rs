@@ -9,7 +9,7 @@ use crate::monte_carlo::{self, MonteCarloConfig, MonteCarloResult};
 use crate::output::{ensure_dir, write_json, Written};
 use crate::rate_sweep::{self, RateSweepConfig, RateSweepResult};
 use crate::sensitivity::{self, SensitivityConfig, SensitivityResult};
-use crate::table::{pct, sig};
+use crate::table::{pct, sig, Table};
 use crate::thesis::ThesisFigures;
 use crate::AnalysisError;
 use serde::Serialize;
@@ -136,6 +136,107 @@ fn rate_text(r: Option<f64>) -> String {
     })
 }
 
+/// Every figure of the thesis-figures file with our counterpart from this run.
+pub fn thesis_table(r: &Report, thesis: &ThesisFigures) -> Table {
+    let mut t = Table::new(
+        "The thesis's figures beside ours",
+        &["thesis figure", "thesis (source)", "ours", "what ours is"],
+    );
+    let base = |s: &str| r.estimation.baseline(s).map(|c| c.score);
+    for f in &thesis.figure {
+        let surface = f.id.rsplit('_').next().unwrap_or("");
+        let (ours, what) = match f.id.as_str() {
+            id if id.starts_with("mu_ground_roll_") => match base(surface) {
+                Some(s) => (
+                    format!(
+                        "{} (est {})",
+                        sig(s.mu_true_ground_roll, 5),
+                        sig(s.mu_est_ground_roll, 5)
+                    ),
+                    "true (estimated) ground-roll average, no noise".to_string(),
+                ),
+                None => ("-".into(), "surface not run".into()),
+            },
+            id if id.starts_with("mu_full_braking_") => match base(surface) {
+                Some(s) => (
+                    format!(
+                        "{} (est {})",
+                        sig(s.mu_true_full_braking, 5),
+                        sig(s.mu_est_full_braking, 5)
+                    ),
+                    "true (estimated) full-braking average, no noise".to_string(),
+                ),
+                None => ("-".into(), "surface not run".into()),
+            },
+            "mu_brake_onset_snow-ice" => match base("snow-ice") {
+                Some(s) => (
+                    sig(s.mu_true_full_braking, 5),
+                    "true full-braking average (the thesis's averages were lost)".to_string(),
+                ),
+                None => ("-".into(), "surface not run".into()),
+            },
+            id if id.starts_with("full_braking_end_") => {
+                let s = id.trim_start_matches("full_braking_end_").trim_end_matches("_s");
+                match base(s) {
+                    Some(sc) => (
+                        sig(sc.full_braking_end_s, 3),
+                        "end of full braking (25 kt), s".to_string(),
+                    ),
+                    None => ("-".into(), "surface not run".into()),
+                }
+            }
+            "lowest_usable_rate_hz" => (
+                format!(
+                    "{} / {}",
+                    rate_text(r.findings.lowest_rate_1pct_hz),
+                    rate_text(r.findings.lowest_rate_5pct_hz)
+                ),
+                "lowest rate within 1 % / 5 % of the 50 Hz estimate, with filters".to_string(),
+            ),
+            "accuracy_for_1pct" => match r.sensitivity.params.first() {
+                Some(p) => (
+                    p.accuracy_needed.map_or(
+                        format!("> +-{} %", sig(100.0 * r.sensitivity.max_fraction, 2)),
+                        |a| format!("+-{} %", sig(100.0 * a, 2)),
+                    ),
+                    format!("accuracy the top-ranked parameter ({}) needs for < 1 %", p.name),
+                ),
+                None => ("-".into(), "no parameter run".into()),
+            },
+            "sensitivity_range" => (
+                format!("+-{} %", sig(100.0 * r.sensitivity.max_fraction, 3)),
+                "largest one-at-a-time error".to_string(),
+            ),
+            "monte_carlo_bound" => (
+                format!("+-{} %", sig(100.0 * r.monte_carlo.bound, 3)),
+                format!("bound (sigma {} %)", sig(100.0 * r.monte_carlo.sigma, 3)),
+            ),
+            "monte_carlo_worst_case" => (
+                r.monte_carlo
+                    .stats
+                    .iter()
+                    .map(|s| {
+                        format!(
+                            "{} {}",
+                            s.surface,
+                            pct(s.worst_abs_change, 2).trim_start_matches('+')
+                        )
+                    })
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                format!("worst |change| over {} runs", r.monte_carlo.runs),
+            ),
+            _ => ("-".into(), "no counterpart in these analyses".into()),
+        };
+        let as_pct = matches!(
+            f.id.as_str(),
+            "accuracy_for_1pct" | "sensitivity_range" | "monte_carlo_bound" | "monte_carlo_worst_case"
+        );
+        t.push(vec![f.quantity.clone(), f.label(as_pct), ours, what]);
+    }
+    t
+}
+
 fn markdown(r: &Report, thesis: &ThesisFigures, command: &str, ctx: &Context, w: [&Written; 4]) -> String {
     let f = &r.findings;
     let mut o = String::new();
@@ -230,6 +331,8 @@ fn markdown(r: &Report, thesis: &ThesisFigures, command: &str, ctx: &Context, w:
         sig(r.monte_carlo.simulate_wall_s, 3)
     );
 
+    let t = thesis_table(r, thesis);
+    let _ = writeln!(o, "**{}**\n\n{}", t.title, t.markdown());
     let _ = writeln!(o, "## Estimation (thesis Tables 7, 9, 11)\n");
     table(&mut o, w[0], 0);
     table(&mut o, w[0], 1);

@@ -77,6 +77,19 @@ fn tiny_report_embeds_existing_plots_and_the_thesis_figures() {
             .label(id == "accuracy_for_1pct" || id == "monte_carlo_worst_case");
         assert!(md.contains(&label), "the report shows the thesis's {id}: {label}");
     }
+    // Every figure of the thesis file is in the report, beside ours.
+    for f in &thesis.figure {
+        assert!(md.contains(&f.quantity), "{} missing from the report", f.id);
+    }
+    let row = md
+        .lines()
+        .find(|l| l.contains(&thesis.get("mu_full_braking_dry").unwrap().quantity))
+        .unwrap();
+    let truth = r.estimation.baseline("dry").unwrap().score.mu_true_full_braking;
+    assert!(
+        row.contains(&sig(truth, 5)),
+        "our dry full-braking average beside the thesis's: {row}"
+    );
     // The key findings come from the results.
     let worst = r.monte_carlo.stats[0].worst_abs_change;
     assert_eq!(r.findings.monte_carlo_worst_case[0].1, worst);
