@@ -42,6 +42,9 @@ pub struct SensitivityConfig {
     pub fdr: FdrConfig,
     /// The change the accuracy column is for (0.01 = 1 %).
     pub threshold: f64,
+    /// Crosswind of the landings (calm by default; a crosswind gives the
+    /// sideslip and lateral-directional terms something to act on).
+    pub crosswind: CrosswindProfile,
 }
 
 impl Default for SensitivityConfig {
@@ -53,6 +56,7 @@ impl Default for SensitivityConfig {
             seed: 1,
             fdr: FdrConfig::appendix_m(),
             threshold: 0.01,
+            crosswind: CrosswindProfile::None,
         }
     }
 }
@@ -109,6 +113,7 @@ pub struct Baseline {
 #[derive(Clone, Debug, Serialize)]
 pub struct SensitivityResult {
     pub estimation_step: String,
+    pub crosswind: String,
     pub threshold: f64,
     pub max_fraction: f64,
     pub baselines: Vec<Baseline>,
@@ -216,11 +221,8 @@ pub fn run(ctx: &Context, cfg: &SensitivityConfig) -> Result<SensitivityResult, 
     }
     fractions.sort_by(f64::total_cmp);
     fractions.dedup();
-    let sims: Vec<(String, CrosswindProfile)> = cfg
-        .surfaces
-        .iter()
-        .map(|s| (s.clone(), CrosswindProfile::None))
-        .collect();
+    let sims: Vec<(String, CrosswindProfile)> =
+        cfg.surfaces.iter().map(|s| (s.clone(), cfg.crosswind)).collect();
     let runs = ctx.simulate_all(&sims, cfg.seed)?;
     let frames: Vec<Vec<FdrSample>> = runs
         .iter()
@@ -340,6 +342,7 @@ pub fn run(ctx: &Context, cfg: &SensitivityConfig) -> Result<SensitivityResult, 
     }
     Ok(SensitivityResult {
         estimation_step: ctx.step.name(),
+        crosswind: cfg.crosswind.name().to_string(),
         threshold: cfg.threshold,
         max_fraction: fractions.iter().fold(0.0, |m: f64, f| m.max(f.abs())),
         baselines: runs
@@ -381,8 +384,10 @@ impl SensitivityResult {
         ));
         header.push("thesis".into());
         let mut rank = Table {
-            title: "Parameter ranking by the largest change in average mu (full braking), one at a time"
-                .into(),
+            title: format!(
+                "Parameter ranking by the largest change in average mu (full braking), one at a time, crosswind {}",
+                self.crosswind
+            ),
             header,
             rows: Vec::new(),
         };

@@ -136,3 +136,33 @@ fn accuracy_needed_interpolates_the_threshold_crossing() {
         None
     );
 }
+
+#[test]
+fn sideslip_matters_only_with_a_crosswind() {
+    let ctx = Context::default();
+    let base = SensitivityConfig {
+        surfaces: vec!["snow-ice".into()],
+        params: vec![Param::Sideslip],
+        fractions: vec![-0.25, 0.25],
+        ..SensitivityConfig::default()
+    };
+    let calm = sensitivity::run(&ctx, &base).unwrap();
+    assert_eq!(
+        calm.params[0].max_abs_change, 0.0,
+        "no sideslip, nothing to scale"
+    );
+    let windy = sensitivity::run(
+        &ctx,
+        &SensitivityConfig {
+            crosswind: CrosswindProfile::Steady,
+            ..base
+        },
+    )
+    .unwrap();
+    assert_eq!(windy.crosswind, "steady");
+    assert!(
+        windy.params[0].max_abs_change > 1e-3,
+        "a 25 % sideslip error in a 10 kt crosswind: {}",
+        windy.params[0].max_abs_change
+    );
+}

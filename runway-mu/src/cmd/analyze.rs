@@ -3,7 +3,7 @@
 //! Markdown), plots (PNG and SVG) and `summary.json` to `--out DIR`, and
 //! prints its main table.
 
-use super::land::SurfaceArg;
+use super::land::{CrosswindArg, SurfaceArg};
 use estimator::Aircraft;
 use runway_friction_analysis::estimation::{self, EstimationConfig};
 use runway_friction_analysis::monte_carlo::{self, MonteCarloConfig};
@@ -102,6 +102,9 @@ struct SensitivityArgs {
     /// Error steps on each side of zero.
     #[arg(long, default_value_t = 5)]
     steps: usize,
+    /// Crosswind of the landings (default calm): gives sideslip and the lateral terms an effect.
+    #[arg(long, value_enum, default_value = "none")]
+    crosswind: CrosswindArg,
 }
 
 #[derive(clap::Args, Debug)]
@@ -270,6 +273,7 @@ pub fn run(a: Args) -> Result<(), String> {
                 fractions: (-n..=n)
                     .map(|i| i as f64 / n as f64 * x.max_error / 100.0)
                     .collect(),
+                crosswind: x.crosswind.profile(),
                 ..SensitivityConfig::default()
             };
             let r = with_pool(x.common.jobs, || sensitivity::run(&ctx, &cfg))?.map_err(err)?;
