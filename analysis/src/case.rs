@@ -56,6 +56,30 @@ impl EstimationStep for InProcess {
     }
 }
 
+/// The same estimator offline and zero-phase (`estimator::estimate_offline`:
+/// the window centred on every frame, no delay), as a second step to
+/// compare on the same frames; `out[j]` describes frame `j`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Offline;
+
+impl EstimationStep for Offline {
+    fn name(&self) -> String {
+        "offline estimator (zero-phase)".into()
+    }
+    fn estimate(
+        &self,
+        aircraft: &Aircraft,
+        config: &EstimatorConfig,
+        frames: &[FdrSample],
+    ) -> Result<Vec<Estimate>, AnalysisError> {
+        Ok(estimator::estimate_offline(
+            aircraft.clone(),
+            config.clone(),
+            frames,
+        )?)
+    }
+}
+
 /// What every analysis shares: the estimator's aircraft file (the operator's
 /// approximation), the simulated aircraft (the truth), the estimator
 /// settings, the estimation step and the simulator's step rate.

@@ -37,7 +37,7 @@ pub mod sensitivity;
 pub mod table;
 pub mod thesis;
 
-pub use case::{Context, EstimationStep, InProcess, Score, TruthRun};
+pub use case::{Context, EstimationStep, InProcess, Offline, Score, TruthRun};
 pub use params::Param;
 
 /// Errors of an analysis; each names its input.

@@ -48,3 +48,36 @@ fn re_recorded_estimate_equals_run_landings_own_and_baseline_error_is_not_zero()
         t.time_s
     );
 }
+
+#[test]
+fn the_estimation_step_is_a_parameter() {
+    use runway_friction_analysis::estimation::{self, EstimationConfig};
+    use runway_friction_analysis::Offline;
+    let cfg = EstimationConfig {
+        surfaces: vec!["wet".into()],
+        crosswinds: vec![],
+        noise_scales: vec![],
+        ..EstimationConfig::default()
+    };
+    let causal = estimation::run(&Context::default(), &cfg).unwrap();
+    let ctx = Context {
+        step: Box::new(Offline),
+        ..Context::default()
+    };
+    let offline = estimation::run(&ctx, &cfg).unwrap();
+    assert!(
+        offline.estimation_step.contains("offline"),
+        "{}",
+        offline.estimation_step
+    );
+    let (a, b) = (
+        causal.baseline("wet").unwrap().score,
+        offline.baseline("wet").unwrap().score,
+    );
+    // The causal estimate of a frame is stamped with the instant it describes
+    // (the window's centre), so inside the record the zero-phase offline
+    // estimate is the same window at the same instant: identical averages
+    // over full braking; they differ only at the record's ends.
+    assert_eq!(a.mu_est_full_braking, b.mu_est_full_braking);
+    assert!((a.mu_est_ground_roll - b.mu_est_ground_roll).abs() < 0.01 * a.mu_est_ground_roll);
+}

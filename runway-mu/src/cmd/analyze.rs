@@ -12,7 +12,7 @@ use runway_friction_analysis::rate_sweep::{self, RateSweepConfig};
 use runway_friction_analysis::report::{self, ReportConfig};
 use runway_friction_analysis::sensitivity::{self, SensitivityConfig};
 use runway_friction_analysis::thesis::ThesisFigures;
-use runway_friction_analysis::{Context, Param};
+use runway_friction_analysis::{Context, Offline, Param};
 use runway_friction_sim::{FdrConfig, TruthAircraft};
 use std::path::PathBuf;
 
@@ -59,6 +59,18 @@ struct Common {
     /// Worker threads (default: all cores).
     #[arg(long, value_name = "N")]
     jobs: Option<usize>,
+    /// The estimation step every analysis runs on the frames.
+    #[arg(long, value_enum, default_value = "causal")]
+    step: StepArg,
+}
+
+/// `--step`: which estimator turns the frames into estimates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum StepArg {
+    /// The real-time estimator, one step per frame (as the FMU).
+    Causal,
+    /// The same estimator offline, zero-phase (the window centred on every frame).
+    Offline,
 }
 
 #[derive(clap::Args, Debug)]
@@ -141,6 +153,9 @@ struct ReportArgs {
 
 fn context(c: &Common) -> Result<(Context, ThesisFigures, Vec<String>), String> {
     let mut ctx = Context::default();
+    if c.step == StepArg::Offline {
+        ctx.step = Box::new(Offline);
+    }
     if let Some(p) = &c.aircraft {
         ctx.aircraft = Aircraft::from_file(p).map_err(|e| e.to_string())?;
     }
