@@ -152,6 +152,8 @@ struct ReportArgs {
 }
 
 fn context(c: &Common) -> Result<(Context, ThesisFigures, Vec<String>), String> {
+    // Refuse an unusable output directory before minutes of simulation.
+    std::fs::create_dir_all(&c.out).map_err(|e| format!("--out {}: {e}", c.out.display()))?;
     let mut ctx = Context::default();
     if c.step == StepArg::Offline {
         ctx.step = Box::new(Offline);
