@@ -19,6 +19,7 @@
 
 pub mod aero;
 pub mod aircraft;
+pub mod calibrate;
 pub mod atmosphere;
 pub mod equilibrium;
 pub mod estimator;

@@ -17,7 +17,8 @@ use serde::Serialize;
 use std::path::Path;
 
 pub const SCHEMA: &str = "runway-friction-report";
-pub const SCHEMA_VERSION: u32 = 1;
+/// 2: adds `calibration` (self-calibration of the aircraft model, issue 9).
+pub const SCHEMA_VERSION: u32 = 2;
 
 /// Default touchdown point of a landing from the threshold: the standard
 /// 1000 ft aiming point.
@@ -38,6 +39,100 @@ pub struct EstimateOptions {
     pub touchdown_distance_m: Option<f64>,
     /// Odd filter length; default spans about one second.
     pub filter_window: Option<usize>,
+    /// Turn the self-calibration off (`runway-mu estimate --no-calibrate`).
+    /// By default the aircraft model is calibrated on the recording's own
+    /// airborne, free-roll and standing segments when it has any.
+    pub no_calibrate: bool,
+}
+
+/// One calibration factor in the report.
+#[derive(Clone, Debug, Serialize)]
+pub struct FactorReport {
+    pub name: &'static str,
+    /// "identified", "at_bound" or "refused".
+    pub status: estimator::calibrate::FactorStatus,
+    /// The value applied (the a priori value when refused).
+    pub value: f64,
+    pub sigma: Option<f64>,
+    pub a_priori: f64,
+    pub bounds: [f64; 2],
+    /// Why it was refused or bounded.
+    pub reason: Option<String>,
+    pub segments: Vec<&'static str>,
+    pub frames: usize,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct SegmentReport {
+    pub kind: &'static str,
+    pub start_time_s: f64,
+    pub end_time_s: f64,
+    pub frames: usize,
+}
+
+/// The self-calibration (docs/estimator.md, "Self-calibration").
+#[derive(Clone, Debug, Serialize)]
+pub struct CalibrationReport {
+    /// Whether the estimate in this report used the calibrated model.
+    pub applied: bool,
+    pub segments: Vec<SegmentReport>,
+    pub factors: Vec<FactorReport>,
+    pub condition_number: Option<f64>,
+    pub residual_rms: Vec<(String, f64)>,
+    pub limits: estimator::calibrate::CalibrationLimits,
+    pub notes: Vec<String>,
+    /// The a priori uncertainty fractions replaced by calibrated sigmas.
+    pub uncertainty_after: UncertaintyAfter,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct UncertaintyAfter {
+    pub lift_fraction: f64,
+    pub drag_fraction: f64,
+    pub thrust_fraction: f64,
+    pub specific_force_bias_mps2: f64,
+}
+
+fn calibration_report(c: &estimator::calibrate::Calibration, applied: bool, after: &Aircraft) -> CalibrationReport {
+    let u = &after.uncertainty;
+    CalibrationReport {
+        applied,
+        segments: c
+            .segments
+            .iter()
+            .map(|s| SegmentReport {
+                kind: s.kind.name(),
+                start_time_s: s.start_time_s,
+                end_time_s: s.end_time_s,
+                frames: s.frames(),
+            })
+            .collect(),
+        factors: c
+            .factors
+            .iter()
+            .map(|f| FactorReport {
+                name: f.name,
+                status: f.status,
+                value: f.value,
+                sigma: f.sigma,
+                a_priori: f.a_priori,
+                bounds: f.bounds,
+                reason: f.reason.clone(),
+                segments: f.segments.iter().map(|s| s.name()).collect(),
+                frames: f.frames,
+            })
+            .collect(),
+        condition_number: c.condition_number.is_finite().then_some(c.condition_number),
+        residual_rms: c.residual_rms.clone(),
+        limits: estimator::calibrate::CalibrationLimits::default(),
+        notes: c.notes.clone(),
+        uncertainty_after: UncertaintyAfter {
+            lift_fraction: u.lift_fraction(),
+            drag_fraction: u.drag_fraction(),
+            thrust_fraction: u.thrust_fraction,
+            specific_force_bias_mps2: u.specific_force_bias_mps2,
+        },
+    }
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -151,6 +246,8 @@ pub struct Report {
     pub inputs: Vec<InputSource>,
     pub assumptions: Vec<String>,
     pub events: Vec<EventReport>,
+    /// The self-calibration; absent with `no_calibrate`.
+    pub calibration: Option<CalibrationReport>,
     pub rules: Rules,
 }
 
@@ -278,7 +375,21 @@ pub fn estimate_recording(
     assumptions.push("runway gradient 0 (level runway)".into());
     let rate = 1.0 / dt;
     let window = config.window_samples()?;
-    let mut estimates = estimate_offline(aircraft.clone(), config, samples)?;
+    let (mut estimates, calibration) = if options.no_calibrate {
+        (estimate_offline(aircraft.clone(), config, samples)?, None)
+    } else {
+        let cal = estimator::calibrate::CalibrationConfig::default();
+        let (c, prior, calibrated) = estimator::calibrate::estimate_calibrated(aircraft, &config, samples, &cal)?;
+        let applied = c.any_identified();
+        if applied {
+            assumptions.push(
+                "aircraft model self-calibrated on the recording's own segments (see calibration)".into(),
+            );
+        }
+        let after = if applied { c.aircraft(aircraft) } else { aircraft.clone() };
+        let report = calibration_report(&c, applied, &after);
+        (if applied { calibrated } else { prior }, Some(report))
+    };
     for (e, st) in estimates.iter_mut().zip(&asm.stale) {
         if !st.is_empty() {
             e.status |= STALE_INPUT;
@@ -364,6 +475,7 @@ pub fn estimate_recording(
         inputs: asm.sources.clone(),
         assumptions,
         events: reports,
+        calibration,
         rules: Rules {
             friction_limited: format!(
                 "estimator::friction_limited: antiskid active; else wheel slip >= {}; else brake pressure >= {} of max and demanded mu > {} x measured; never below {} m/s or mu_braking {}; otherwise a lower bound",
@@ -624,6 +736,43 @@ pub fn text_summary(r: &Report) -> String {
             "\nderived or defaulted inputs: {} (details in the JSON)",
             derived.join(", ")
         );
+    }
+    match &r.calibration {
+        None => {
+            let _ = writeln!(s, "\ncalibration: off (--no-calibrate): the a priori aircraft model as it is");
+        }
+        Some(c) => {
+            let segs: Vec<String> = c
+                .segments
+                .iter()
+                .map(|g| format!("{} {:.1}-{:.1} s ({} frames)", g.kind, g.start_time_s, g.end_time_s, g.frames))
+                .collect();
+            let _ = writeln!(
+                s,
+                "\ncalibration: {} (segments: {})",
+                if c.applied { "applied" } else { "nothing identified, a priori model used" },
+                if segs.is_empty() { "none".to_string() } else { segs.join(", ") }
+            );
+            for f in &c.factors {
+                let line = match (f.status, f.sigma) {
+                    (estimator::calibrate::FactorStatus::Identified, Some(sg)) => format!(
+                        "{:.4} +- {:.4}  from {} ({} frames)",
+                        f.value,
+                        sg,
+                        f.segments.join(" + "),
+                        f.frames
+                    ),
+                    (estimator::calibrate::FactorStatus::AtBound, _) => {
+                        format!("{:.4} AT BOUND: {}", f.value, f.reason.as_deref().unwrap_or(""))
+                    }
+                    _ => format!("refused: {}", f.reason.as_deref().unwrap_or("")),
+                };
+                let _ = writeln!(s, "   {:<22} {line}", f.name);
+            }
+            for n in &c.notes {
+                let _ = writeln!(s, "   note: {n}");
+            }
+        }
     }
     s
 }

@@ -77,5 +77,5 @@ fn g650_take_off_rolls_and_rolling_resistance() {
     // The JSON carries the schema and version.
     let json = serde_json::to_value(r).unwrap();
     assert_eq!(json["schema"], "runway-friction-report");
-    assert_eq!(json["schema_version"], 1);
+    assert_eq!(json["schema_version"], 2);
 }

@@ -3,6 +3,8 @@
 //! They need the packaged FMUs (`cargo xtask fmu`, as `scripts/test.sh`
 //! does first); a missing FMU fails the test with that instruction.
 
+pub mod calibration;
+
 use estimator::Aircraft;
 use runway_friction_fmi_master::FmiVersion;
 use runway_friction_sim::tyre::Surface;

@@ -21,7 +21,7 @@ pub struct EstimateArgs {
     /// Default: FILE with its extension replaced by `.map.toml`.
     #[arg(long, value_name = "FILE")]
     pub map: Option<PathBuf>,
-    /// Write the JSON report (schema runway-friction-report v1, docs/ingest.md) here.
+    /// Write the JSON report (schema runway-friction-report v2, docs/ingest.md) here.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
     /// Write a Rerun recording of the estimate (no truth) here.
@@ -46,6 +46,13 @@ pub struct EstimateArgs {
     /// Filter window, odd number of frames (default: about one second).
     #[arg(long, value_name = "N")]
     pub filter_window: Option<usize>,
+    /// Self-calibrate the aircraft model on the recording's airborne, free-roll and standing
+    /// segments (the default when the recording has any; docs/estimator.md).
+    #[arg(long, conflicts_with = "no_calibrate")]
+    pub calibrate: bool,
+    /// Use the aircraft file as it is, without self-calibration.
+    #[arg(long)]
+    pub no_calibrate: bool,
 }
 
 /// `FILE.csv` -> `FILE.map.toml`.
@@ -88,6 +95,7 @@ pub fn run(a: EstimateArgs) -> Result<(), String> {
         runway_heading_true_deg: a.runway_heading,
         touchdown_distance_m: a.touchdown_distance,
         filter_window: a.filter_window,
+        no_calibrate: a.no_calibrate,
     };
     let out = estimate_file(
         &a.fdr,

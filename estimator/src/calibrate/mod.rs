@@ -1,0 +1,330 @@
+//! Offline self-calibration of the a priori aircraft model on the same
+//! recording (issue 9; the identifiability argument is in docs/estimator.md,
+//! "Self-calibration").
+//!
+//! Where the tyre forces are known ([`segments`]: airborne approach, free
+//! roll, standing) the estimator's own equations give a residual that must
+//! vanish: the whole tyre wrench in the air, the longitudinal tyre force
+//! less the rolling resistance in the free roll, the specific force less
+//! gravity at rest. Every factor ([`factors`]) enters that residual linearly,
+//! so one weighted linear least squares over all segments identifies them
+//! together ([`lsq`]), each with a sigma from the residual variance and the
+//! normal matrix, the segments it came from and their frames. A factor the
+//! data cannot separate from another (condition number), or not determine
+//! well enough (sigma), is refused and kept at its a priori value; a factor
+//! outside its bounds is fixed at the bound and reported.
+//!
+//! The columns of the linear model are formed by running the estimator
+//! itself ([`crate::estimate_offline`]) with each factor stepped: no second
+//! copy of the equations. Allocation is fine here (offline); the per-frame
+//! estimator is untouched.
+
+pub mod factors;
+pub mod lsq;
+pub mod segments;
+
+pub use factors::{FactorKind, FactorSet};
+pub use lsq::{CalibrationLimits, FactorResult, FactorStatus};
+pub use segments::{find_segments, Segment, SegmentKind};
+
+use crate::aircraft::Aircraft;
+use crate::estimator::{estimate_offline, ConfigError, EstimatorConfig};
+use crate::frames::{Body, Ned, Vec3};
+use crate::sample::{Estimate, FdrSample};
+use serde::Serialize;
+
+/// Settings of the calibration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CalibrationConfig {
+    /// One-sigma fractional error of the aircraft file's rolling resistance,
+    /// which the free roll takes as the longitudinal tyre force (default
+    /// 0.25: 0.02 +- 0.005, the spread of carcass hysteresis over speed and
+    /// load for business-jet tyres).
+    pub rolling_resistance_sigma_fraction: f64,
+    pub limits: CalibrationLimits,
+    /// Apply the pitching-moment trim identified on the approach to the
+    /// whole recording (default true).
+    pub apply_pitch_trim: bool,
+}
+
+impl Default for CalibrationConfig {
+    fn default() -> Self {
+        Self {
+            rolling_resistance_sigma_fraction: 0.25,
+            limits: CalibrationLimits::default(),
+            apply_pitch_trim: true,
+        }
+    }
+}
+
+/// The outcome: segments, every factor with its value or the reason it was
+/// refused, and the factor set to apply.
+#[derive(Clone, Debug, Serialize)]
+pub struct Calibration {
+    pub segments: Vec<Segment>,
+    pub factors: Vec<FactorResult>,
+    /// The factors applied: identified (or at a bound) ones at their value,
+    /// refused ones at the a priori value.
+    pub set: FactorSet,
+    /// Condition number of the column-scaled normal matrix of the factors
+    /// finally identified (1 is perfectly separated).
+    pub condition_number: f64,
+    /// RMS residual per equation group after the fit (N or N m).
+    pub residual_rms: Vec<(String, f64)>,
+    pub notes: Vec<String>,
+}
+
+impl Calibration {
+    /// True when at least one factor was identified.
+    pub fn any_identified(&self) -> bool {
+        self.factors.iter().any(|f| f.status != FactorStatus::Refused)
+    }
+
+    pub fn factor(&self, k: FactorKind) -> &FactorResult {
+        self.factors.iter().find(|f| f.kind == k).expect("every kind is reported")
+    }
+
+    /// The calibrated aircraft: the aerodynamic factors applied and the
+    /// uncertainty table's model fractions replaced by the calibrated
+    /// sigmas where the factor was identified (a refused factor keeps its a
+    /// priori sigma), so `mu_sigma` and `mu_braking_sigma` carry them.
+    pub fn aircraft(&self, ac: &Aircraft) -> Aircraft {
+        let mut out = self.set.apply_to_aircraft(ac);
+        let rel = |k: FactorKind| {
+            let f = self.factor(k);
+            (f.status != FactorStatus::Refused)
+                .then(|| f.sigma.map(|s| s / f.value.abs().max(1e-6)))
+                .flatten()
+        };
+        let u = &mut out.uncertainty;
+        if let Some(l) = rel(FactorKind::LiftScale) {
+            u.lift_fraction = Some(l);
+        }
+        if let Some(d) = rel(FactorKind::DragScale) {
+            let g = rel(FactorKind::GroundDragScale).unwrap_or(0.0);
+            u.drag_fraction = Some(d.max(g));
+        }
+        if let Some(t) = rel(FactorKind::ThrustScale) {
+            let rev = self.factor(FactorKind::ReverseThrustScale);
+            let r = match rel(FactorKind::ReverseThrustScale) {
+                Some(r) => r,
+                // Reverse thrust present but not calibrated: its a priori error stays.
+                None if rev.reason.as_deref() != Some(lsq::ZERO_TERM) => ac.uncertainty.thrust_fraction,
+                None => 0.0,
+            };
+            u.thrust_fraction = t.max(r);
+        }
+        let bias = |k: FactorKind| {
+            let f = self.factor(k);
+            (f.status == FactorStatus::Identified).then_some(f.sigma).flatten()
+        };
+        if let (Some(x), Some(z)) = (bias(FactorKind::AccelBiasX), bias(FactorKind::AccelBiasZ)) {
+            u.specific_force_bias_mps2 = x.max(z);
+        }
+        out
+    }
+
+    pub fn samples(&self, samples: &[FdrSample]) -> Vec<FdrSample> {
+        self.set.apply_to_samples(samples)
+    }
+}
+
+/// Equation groups (each with its own residual variance).
+pub(crate) const GROUPS: [&str; 6] = [
+    "airborne tyre force x (N)",
+    "airborne tyre force z (N)",
+    "airborne tyre moment y (N m)",
+    "free-roll longitudinal force less rolling resistance (N)",
+    "standing specific force along the heading x mass (N)",
+    "standing specific force z plus g x mass (N)",
+];
+
+/// The per-frame quantities the residuals are made of, from one estimate run.
+fn air_quantities(e: &Estimate) -> [f64; 3] {
+    [
+        e.tyre_force_body_n.x(),
+        e.tyre_force_body_n.z(),
+        e.tyre_moment_body_n_m.y(),
+    ]
+}
+
+fn rolling_coefficients(ac: &Aircraft, gs: f64) -> [f64; 3] {
+    let g = &ac.gear;
+    [&g.nose, &g.left, &g.right].map(|l| l.tyre.rolling_resistance + l.tyre.rolling_resistance_per_mps * gs)
+}
+
+fn free_quantity(ac: &Aircraft, s: &FdrSample, e: &Estimate) -> (f64, f64) {
+    let rr = rolling_coefficients(ac, s.ground_speed_mps);
+    let resist: f64 = (0..3).map(|i| rr[i] * e.gear[i].normal_load_n).sum();
+    (e.longitudinal_friction_n - resist, resist)
+}
+
+/// Calibrate on `samples`. Returns the calibration (possibly with every
+/// factor refused, when no segment is found) and the a priori estimates.
+pub fn calibrate(
+    aircraft: &Aircraft,
+    config: &EstimatorConfig,
+    samples: &[FdrSample],
+    cal: &CalibrationConfig,
+) -> Result<(Calibration, Vec<Estimate>), ConfigError> {
+    let prior = estimate_offline(aircraft.clone(), config.clone(), samples)?;
+    let rr_mean = {
+        let r = rolling_coefficients(aircraft, 0.0);
+        (r[0] + r[1] + r[2]) / 3.0
+    };
+    let segments = find_segments(config, samples, &prior, rr_mean);
+    let mut rows = Vec::new();
+    let mut notes = Vec::new();
+    if segments.iter().all(|s| s.kind != SegmentKind::Airborne) {
+        notes.push(if samples.iter().all(|s| s.on_ground.is_none()) {
+            "no airborne segment: the recording has no air/ground discrete".to_string()
+        } else {
+            "no airborne segment in the recording".to_string()
+        });
+    }
+    if !segments.is_empty() {
+        // Columns: the estimator re-run with each factor stepped.
+        let mut runs = Vec::new();
+        for k in FactorKind::ALL {
+            let mut set = FactorSet::default();
+            set.set(k, k.identity() + k.step());
+            let est = estimate_offline(
+                set.apply_to_aircraft(aircraft),
+                config.clone(),
+                &set.apply_to_samples(samples),
+            )?;
+            runs.push(est);
+        }
+        for seg in &segments {
+            for f in seg.first..=seg.last {
+                let s = &samples[f];
+                match seg.kind {
+                    SegmentKind::Airborne => {
+                        let q0 = air_quantities(&prior[f]);
+                        for c in 0..3 {
+                            let mut a = [0.0; lsq::NF];
+                            for (j, k) in FactorKind::ALL.iter().enumerate() {
+                                a[j] = (air_quantities(&runs[j][f])[c] - q0[c]) / k.step();
+                            }
+                            rows.push(lsq::Row {
+                                group: c,
+                                kind: seg.kind,
+                                frame: f,
+                                r0: q0[c],
+                                a,
+                                rr_sens: 0.0,
+                            });
+                        }
+                    }
+                    SegmentKind::FreeRoll => {
+                        let (q0, resist) = free_quantity(aircraft, s, &prior[f]);
+                        let mut a = [0.0; lsq::NF];
+                        for (j, k) in FactorKind::ALL.iter().enumerate() {
+                            a[j] = (free_quantity(aircraft, s, &runs[j][f]).0 - q0) / k.step();
+                        }
+                        rows.push(lsq::Row {
+                            group: 3,
+                            kind: seg.kind,
+                            frame: f,
+                            r0: q0,
+                            a,
+                            rr_sens: -resist * cal.rolling_resistance_sigma_fraction,
+                        });
+                    }
+                    SegmentKind::Standing => {
+                        // At rest the specific force is minus gravity:
+                        // f_ned = (0, 0, -g). Residuals along the runway
+                        // heading and down, times the mass.
+                        let c_nb = s.attitude.body_to::<Ned>();
+                        let (sh, ch) = config.runway.heading_rad.sin_cos();
+                        let along = |v: Vec3<Ned>| v.x() * ch + v.y() * sh;
+                        let m = s.mass_kg;
+                        let f_ned = c_nb * s.specific_force_body_mps2;
+                        let ex = c_nb * Vec3::<Body>::new(1.0, 0.0, 0.0);
+                        let ez = c_nb * Vec3::<Body>::new(0.0, 0.0, 1.0);
+                        let ix = FactorKind::ALL.iter().position(|k| *k == FactorKind::AccelBiasX).unwrap();
+                        let iz = FactorKind::ALL.iter().position(|k| *k == FactorKind::AccelBiasZ).unwrap();
+                        let mut ax = [0.0; lsq::NF];
+                        ax[ix] = -m * along(ex);
+                        ax[iz] = -m * along(ez);
+                        let mut az = [0.0; lsq::NF];
+                        az[ix] = -m * ex.z();
+                        az[iz] = -m * ez.z();
+                        for (group, r0, a) in [
+                            (4, m * along(f_ned), ax),
+                            (5, m * (f_ned.z() + crate::G0_MPS2), az),
+                        ] {
+                            rows.push(lsq::Row {
+                                group,
+                                kind: seg.kind,
+                                frame: f,
+                                r0,
+                                a,
+                                rr_sens: 0.0,
+                            });
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let weight_n = aircraft.mass.mass_kg * crate::G0_MPS2;
+    let mut fit = lsq::fit(&rows, &segments, weight_n, aircraft.geometry.mean_chord_m, &cal.limits);
+    if config.use_external_aero {
+        for f in fit.factors.iter_mut() {
+            if matches!(
+                f.kind,
+                FactorKind::LiftScale | FactorKind::DragScale | FactorKind::GroundDragScale | FactorKind::PitchTrim
+            ) && f.status != FactorStatus::Refused
+            {
+                f.refuse("external aerodynamics configured: the built-in model's factors do not apply".into());
+                fit.set.set(f.kind, f.kind.identity());
+            }
+        }
+    }
+    if !cal.apply_pitch_trim {
+        fit.set.pitch_trim_cm = 0.0;
+        notes.push("pitch trim identified but not applied (apply_pitch_trim = false)".into());
+    }
+    let lift = fit.factors.iter().find(|f| f.kind == FactorKind::LiftScale);
+    if lift.is_some_and(|f| f.status == FactorStatus::Identified) {
+        notes.push(
+            "mass is not a factor: the lift, drag and thrust scales are fitted with the recorded mass, so a mass error is absorbed and cancels in mu (docs/estimator.md)"
+                .into(),
+        );
+    }
+    notes.extend(fit.notes);
+    Ok((
+        Calibration {
+            segments,
+            factors: fit.factors,
+            set: fit.set,
+            condition_number: fit.condition_number,
+            residual_rms: GROUPS
+                .iter()
+                .zip(fit.group_rms)
+                .filter(|(_, r)| r.is_finite())
+                .map(|(g, r)| (g.to_string(), r))
+                .collect(),
+            notes,
+        },
+        prior,
+    ))
+}
+
+/// Calibrate, then estimate the recording with the calibrated aircraft and
+/// frames. Returns the calibration, the a priori and the calibrated estimates.
+pub fn estimate_calibrated(
+    aircraft: &Aircraft,
+    config: &EstimatorConfig,
+    samples: &[FdrSample],
+    cal: &CalibrationConfig,
+) -> Result<(Calibration, Vec<Estimate>, Vec<Estimate>), ConfigError> {
+    let (c, prior) = calibrate(aircraft, config, samples, cal)?;
+    if !c.any_identified() {
+        let same = prior.clone();
+        return Ok((c, prior, same));
+    }
+    let est = estimate_offline(c.aircraft(aircraft), config.clone(), &c.samples(samples))?;
+    Ok((c, prior, est))
+}

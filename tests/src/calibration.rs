@@ -1,0 +1,180 @@
+//! The self-calibration experiment shared by `tests/tests/calibration.rs`
+//! and the `calibration_mc` example: a landing from the approach on the
+//! simulator (its own aerodynamics and engines), estimated offline with the
+//! correct aircraft file and with a perturbed one, each with and without
+//! calibration.
+
+use estimator::calibrate::{estimate_calibrated, Calibration, CalibrationConfig, FactorSet};
+use estimator::{estimate_offline, Aircraft, Estimate, FdrSample};
+use runway_friction_sim::tyre::Surface;
+use runway_friction_sim::{estimator_config, run_landing, FdrConfig, LandingResult, RunOptions, Scenario};
+
+/// Multiplicative errors of the estimator's aircraft file: lift (every CL
+/// term), drag (every CD term), thrust (the thrust model, here the recorded
+/// net thrust) and mass (the recorded gross weight).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Perturbation {
+    pub cl: f64,
+    pub cd: f64,
+    pub thrust: f64,
+    pub mass: f64,
+}
+
+impl Perturbation {
+    pub const NONE: Perturbation = Perturbation {
+        cl: 1.0,
+        cd: 1.0,
+        thrust: 1.0,
+        mass: 1.0,
+    };
+
+    pub fn aircraft(&self, ac: &Aircraft) -> Aircraft {
+        let mut a = FactorSet {
+            lift_scale: self.cl,
+            drag_scale: self.cd,
+            ground_drag_scale: self.cd,
+            ..FactorSet::default()
+        }
+        .apply_to_aircraft(ac);
+        a.mass.mass_kg *= self.mass;
+        a
+    }
+
+    pub fn samples(&self, s: &[FdrSample]) -> Vec<FdrSample> {
+        s.iter()
+            .map(|x| {
+                let mut o = *x;
+                o.net_thrust_n.iter_mut().for_each(|t| *t *= self.thrust);
+                o.mass_kg *= self.mass;
+                o
+            })
+            .collect()
+    }
+}
+
+/// A landing from the default approach (400 ft, 3 deg, 4 s free roll) on a
+/// built-in surface, Appendix M recorder (8 Hz) with noise, quantisation
+/// and bias when `noise`.
+pub fn approach_landing(surface: &str, seed: u64, noise: bool) -> (Scenario, RunOptions, LandingResult) {
+    let ac = Aircraft::default_bizjet();
+    let mut sc = Scenario::thesis(Surface::builtin(surface).expect("a built-in surface"));
+    sc.landing.approach = Some(Default::default());
+    let mut fdr = FdrConfig::appendix_m();
+    fdr.noise = noise;
+    fdr.quantise = noise;
+    fdr.bias = noise;
+    let (wind_seed, fdr_seed) = runway_friction_sim::batch::run_seeds(seed, 0);
+    fdr.seed = fdr_seed;
+    let opts = RunOptions {
+        fdr,
+        seed: wind_seed,
+        keep_truth: false,
+        ..RunOptions::default()
+    };
+    let r = run_landing(&ac, &sc, &opts, |_| {}).expect("the landing runs");
+    (sc, opts, r)
+}
+
+/// Mean `mu_braking` and mean `mu_braking_sigma` over the valid estimates
+/// in full braking.
+pub fn braking_mean(r: &LandingResult, e: &[Estimate]) -> (f64, f64) {
+    let (t0, t1) = (r.summary.full_braking_start_s, r.summary.full_braking_end_s);
+    let sel: Vec<&Estimate> = e
+        .iter()
+        .filter(|e| e.valid && e.time_s >= t0 && e.time_s <= t1)
+        .collect();
+    let n = sel.len() as f64;
+    (
+        sel.iter().map(|e| e.mu_braking).sum::<f64>() / n,
+        sel.iter().map(|e| e.mu_braking_sigma).sum::<f64>() / n,
+    )
+}
+
+/// One landing estimated four ways.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    /// Correct file, no calibration: the reference.
+    pub nominal: f64,
+    /// Correct file, calibrated.
+    pub nominal_calibrated: f64,
+    /// Perturbed file, no calibration, and its reported sigma.
+    pub perturbed: f64,
+    pub perturbed_sigma: f64,
+    /// Perturbed file, calibrated, and its reported sigma.
+    pub calibrated: f64,
+    pub calibrated_sigma: f64,
+    pub calibration: Calibration,
+    pub truth: f64,
+}
+
+impl Outcome {
+    pub fn change_uncalibrated(&self) -> f64 {
+        self.perturbed / self.nominal - 1.0
+    }
+    pub fn change_calibrated(&self) -> f64 {
+        self.calibrated / self.nominal - 1.0
+    }
+}
+
+/// Estimate `r` with the correct and the perturbed file, with and without calibration.
+pub fn evaluate(sc: &Scenario, opts: &RunOptions, r: &LandingResult, p: Perturbation) -> Outcome {
+    let ac = Aircraft::default_bizjet();
+    let cfg = estimator_config(&ac, sc, opts).expect("config");
+    let samples: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();
+    let cal = CalibrationConfig::default();
+    let nominal = estimate_offline(ac.clone(), cfg.clone(), &samples).expect("estimate");
+    let (_, _, nominal_cal) = estimate_calibrated(&ac, &cfg, &samples, &cal).expect("calibrate");
+    let pac = p.aircraft(&ac);
+    let ps = p.samples(&samples);
+    let (calibration, prior, calibrated) = estimate_calibrated(&pac, &cfg, &ps, &cal).expect("calibrate");
+    let (perturbed, perturbed_sigma) = braking_mean(r, &prior);
+    let (calibrated, calibrated_sigma) = braking_mean(r, &calibrated);
+    Outcome {
+        nominal: braking_mean(r, &nominal).0,
+        nominal_calibrated: braking_mean(r, &nominal_cal).0,
+        perturbed,
+        perturbed_sigma,
+        calibrated,
+        calibrated_sigma,
+        calibration,
+        truth: r.summary.mu_true_mean_full_braking,
+    }
+}
+
+/// A one-line account of a calibration's factors.
+pub fn describe(c: &Calibration) -> String {
+    c.factors
+        .iter()
+        .map(|f| match f.sigma {
+            Some(s) => format!("{} {:.4}+-{:.4}", f.name, f.value, s),
+            None => format!("{} {:?}", f.name, f.status),
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// A draw of the four factors, each `1 + e` with `e` normal (sigma
+/// `bound / 2`) truncated to `[-bound, bound]` (redrawn outside), from a
+/// deterministic stream of `seed`.
+pub fn draw_perturbation(seed: u64, bound: f64) -> Perturbation {
+    let mut state = seed;
+    let mut uniform = || {
+        state = runway_friction_sim::batch::run_seeds(state, 7).0;
+        ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    let mut e = || loop {
+        // Box-Muller.
+        let (u1, u2) = (uniform(), uniform());
+        let z = (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
+        let x = 0.5 * bound * z;
+        if x.abs() <= bound {
+            return 1.0 + x;
+        }
+    };
+    Perturbation {
+        cl: e(),
+        cd: e(),
+        thrust: e(),
+        mass: e(),
+    }
+}
