@@ -19,8 +19,8 @@
 
 pub mod aero;
 pub mod aircraft;
-pub mod calibrate;
 pub mod atmosphere;
+pub mod calibrate;
 pub mod equilibrium;
 pub mod estimator;
 pub mod filter;

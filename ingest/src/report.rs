@@ -93,7 +93,11 @@ pub struct UncertaintyAfter {
     pub specific_force_bias_mps2: f64,
 }
 
-fn calibration_report(c: &estimator::calibrate::Calibration, applied: bool, after: &Aircraft) -> CalibrationReport {
+fn calibration_report(
+    c: &estimator::calibrate::Calibration,
+    applied: bool,
+    after: &Aircraft,
+) -> CalibrationReport {
     let u = &after.uncertainty;
     CalibrationReport {
         applied,
@@ -378,15 +382,27 @@ pub fn estimate_recording(
     let (mut estimates, calibration) = if options.no_calibrate {
         (estimate_offline(aircraft.clone(), config, samples)?, None)
     } else {
-        let cal = estimator::calibrate::CalibrationConfig::default();
-        let (c, prior, calibrated) = estimator::calibrate::estimate_calibrated(aircraft, &config, samples, &cal)?;
+        let alpha_recorded = asm
+            .sources
+            .iter()
+            .any(|i| i.input == "alpha" && i.source == "recorded");
+        let cal = estimator::calibrate::CalibrationConfig {
+            use_airborne: alpha_recorded,
+            ..Default::default()
+        };
+        let (c, prior, calibrated) =
+            estimator::calibrate::estimate_calibrated(aircraft, &config, samples, &cal)?;
         let applied = c.any_identified();
         if applied {
             assumptions.push(
                 "aircraft model self-calibrated on the recording's own segments (see calibration)".into(),
             );
         }
-        let after = if applied { c.aircraft(aircraft) } else { aircraft.clone() };
+        let after = if applied {
+            c.aircraft(aircraft)
+        } else {
+            aircraft.clone()
+        };
         let report = calibration_report(&c, applied, &after);
         (if applied { calibrated } else { prior }, Some(report))
     };
@@ -739,19 +755,35 @@ pub fn text_summary(r: &Report) -> String {
     }
     match &r.calibration {
         None => {
-            let _ = writeln!(s, "\ncalibration: off (--no-calibrate): the a priori aircraft model as it is");
+            let _ = writeln!(
+                s,
+                "\ncalibration: off (--no-calibrate): the a priori aircraft model as it is"
+            );
         }
         Some(c) => {
             let segs: Vec<String> = c
                 .segments
                 .iter()
-                .map(|g| format!("{} {:.1}-{:.1} s ({} frames)", g.kind, g.start_time_s, g.end_time_s, g.frames))
+                .map(|g| {
+                    format!(
+                        "{} {:.1}-{:.1} s ({} frames)",
+                        g.kind, g.start_time_s, g.end_time_s, g.frames
+                    )
+                })
                 .collect();
             let _ = writeln!(
                 s,
                 "\ncalibration: {} (segments: {})",
-                if c.applied { "applied" } else { "nothing identified, a priori model used" },
-                if segs.is_empty() { "none".to_string() } else { segs.join(", ") }
+                if c.applied {
+                    "applied"
+                } else {
+                    "nothing identified, a priori model used"
+                },
+                if segs.is_empty() {
+                    "none".to_string()
+                } else {
+                    segs.join(", ")
+                }
             );
             for f in &c.factors {
                 let line = match (f.status, f.sigma) {

@@ -79,3 +79,63 @@ fn g650_take_off_rolls_and_rolling_resistance() {
     assert_eq!(json["schema"], "runway-friction-report");
     assert_eq!(json["schema_version"], 2);
 }
+
+#[test]
+fn g650_self_calibration_identifies_thrust_and_biases_and_refuses_the_rest() {
+    use estimator::calibrate::FactorStatus;
+    let mapping = Mapping::from_file(&repo("data/ntsb-dca11ma076-g650/486142.map.toml")).unwrap();
+    let aircraft = Aircraft::from_file(&repo("estimator/aircraft/g650.toml")).unwrap();
+    let path = repo("data/ntsb-dca11ma076-g650/486142.csv");
+    let out = estimate_file(
+        &path,
+        &mapping,
+        &aircraft,
+        "g650.toml",
+        &EstimateOptions::default(),
+    )
+    .unwrap();
+    let c = out
+        .report
+        .calibration
+        .as_ref()
+        .expect("calibration on by default");
+    assert!(c.applied);
+    let kinds: Vec<&str> = c.segments.iter().map(|s| s.kind).collect();
+    // Brake holds at rest and take-off rolls; the airborne frames after
+    // lift-off are not used (alpha is derived from pitch on this recording).
+    assert!(
+        kinds.contains(&"standing") && kinds.contains(&"free_roll"),
+        "{kinds:?}"
+    );
+    assert!(!kinds.contains(&"airborne"), "{kinds:?}");
+    let f = |n: &str| c.factors.iter().find(|f| f.name == n).unwrap();
+    // Physically plausible: net thrust within 10 % of the recorded one, biases
+    // an installed accelerometer reads a few mg off (and the pitch offset times g is in x).
+    let t = f("thrust_scale");
+    assert_eq!(t.status, FactorStatus::Identified);
+    assert!((0.9..1.1).contains(&t.value) && t.sigma.unwrap() < 0.05, "{t:?}");
+    for n in ["accel_bias_x_mps2", "accel_bias_z_mps2"] {
+        let b = f(n);
+        assert_eq!(b.status, FactorStatus::Identified, "{n}");
+        assert!(b.value.abs() < 0.02 * estimator::G0_MPS2, "{b:?}");
+        assert!(b.segments.contains(&"standing"), "{b:?}");
+    }
+    for n in ["lift_scale", "drag_scale", "ground_drag_scale", "pitch_trim_cm"] {
+        assert_eq!(f(n).status, FactorStatus::Refused, "{n}");
+        assert!(f(n).reason.is_some());
+    }
+    assert!(out.text.contains("calibration: applied"));
+    // Off by request: no calibration in the report, the a priori estimate.
+    let off = estimate_file(
+        &path,
+        &mapping,
+        &aircraft,
+        "g650.toml",
+        &EstimateOptions {
+            no_calibrate: true,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(off.report.calibration.is_none());
+}

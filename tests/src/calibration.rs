@@ -20,6 +20,12 @@ pub struct Perturbation {
     pub mass: f64,
 }
 
+/// The one-sigma the perturbed file declares for its lift, drag, thrust and
+/// mass in `[uncertainty]` (the experimenter knows how far off it may be; a
+/// file claiming the default 2-5 % while off by 25 % would make any sigma
+/// coverage meaningless).
+pub const DECLARED_SIGMA: f64 = 0.135;
+
 impl Perturbation {
     pub const NONE: Perturbation = Perturbation {
         cl: 1.0,
@@ -37,6 +43,13 @@ impl Perturbation {
         }
         .apply_to_aircraft(ac);
         a.mass.mass_kg *= self.mass;
+        if *self != Perturbation::NONE {
+            let u = &mut a.uncertainty;
+            u.lift_fraction = Some(DECLARED_SIGMA);
+            u.drag_fraction = Some(DECLARED_SIGMA);
+            u.thrust_fraction = DECLARED_SIGMA;
+            u.mass_fraction = DECLARED_SIGMA;
+        }
         a
     }
 

@@ -114,8 +114,8 @@ pub struct FactorResult {
     pub name: &'static str,
     /// The value applied (the a priori one when refused).
     pub value: f64,
-    /// One sigma, when it was fitted (also for a bound hit: from the last
-    /// fit in which it was free).
+    /// One sigma, when it was identified (none when refused or at a bound:
+    /// a bounded factor is fixed, its sigma is not known from the data).
     pub sigma: Option<f64>,
     pub a_priori: f64,
     pub bounds: [f64; 2],
@@ -205,7 +205,9 @@ fn solve(rows: &[Row], r0s: &[f64], w: &[f64; NG], active: &[usize]) -> Option<S
         Some(inv) if cond.is_finite() => {
             let delta = &inv * &b;
             let drr = &inv * &brr;
-            let sigma = (0..n).map(|p| (inv[(p, p)] + drr[p] * drr[p]).max(0.0).sqrt()).collect();
+            let sigma = (0..n)
+                .map(|p| (inv[(p, p)] + drr[p] * drr[p]).max(0.0).sqrt())
+                .collect();
             (delta.iter().copied().collect(), sigma)
         }
         _ => (vec![0.0; n], vec![f64::INFINITY; n]),
@@ -243,13 +245,23 @@ fn group_stats(rows: &[Row], r0s: &[f64], active: &[usize], delta: &[f64]) -> ([
                 den += 0.5 * (res[i] * res[i] + res[j] * res[j]);
             }
         }
-        let rho = if den > 0.0 { (num / den).clamp(0.0, 0.99) } else { 0.0 };
+        let rho = if den > 0.0 {
+            (num / den).clamp(0.0, 0.99)
+        } else {
+            0.0
+        };
         infl[g] = (1.0 + rho) / (1.0 - rho);
     }
     (rms, infl)
 }
 
-pub fn fit(rows: &[Row], segments: &[Segment], weight_n: f64, chord_m: f64, limits: &CalibrationLimits) -> Fit {
+pub fn fit(
+    rows: &[Row],
+    segments: &[Segment],
+    weight_n: f64,
+    chord_m: f64,
+    limits: &CalibrationLimits,
+) -> Fit {
     let mut state: Vec<State> = (0..NF).map(|_| State::Free).collect();
     for (j, st) in state.iter_mut().enumerate() {
         if rows.iter().all(|r| r.a[j].abs() < 1e-9 * weight_n) {
@@ -308,7 +320,10 @@ pub fn fit(rows: &[Row], segments: &[Segment], weight_n: f64, chord_m: f64, limi
                 let involved: Vec<usize> = (0..s.active.len())
                     .filter(|p| s.weakest[*p].abs() >= 0.5 * vmax)
                     .collect();
-                let refuse = *involved.iter().max_by_key(|p| s.active[**p]).expect("one at least");
+                let refuse = *involved
+                    .iter()
+                    .max_by_key(|p| s.active[**p])
+                    .expect("one at least");
                 let partner = (0..s.active.len())
                     .filter(|p| *p != refuse)
                     .max_by(|a, b| s.weakest[*a].abs().total_cmp(&s.weakest[*b].abs()))
@@ -343,10 +358,8 @@ pub fn fit(rows: &[Row], segments: &[Segment], weight_n: f64, chord_m: f64, limi
                 })
                 .max_by(|a, b| a.3.total_cmp(&b.3));
             if let Some((p, b, v, _)) = out {
-                state[s.active[p]] = State::Bound(
-                    b,
-                    format!("fitted {v:.4} outside the bounds: fixed at {b}"),
-                );
+                state[s.active[p]] =
+                    State::Bound(b, format!("fitted {v:.4} outside the bounds: fixed at {b}"));
                 continue;
             }
             let (r, i) = group_stats(rows, &r0s, &s.active, &s.delta);
@@ -370,7 +383,11 @@ pub fn fit(rows: &[Row], segments: &[Segment], weight_n: f64, chord_m: f64, limi
     }
     // Information share per segment kind, for the attribution.
     let w: [f64; NG] = std::array::from_fn(|g| 1.0 / (sg[g] * sg[g] * infl[g]));
-    let kinds = [SegmentKind::Airborne, SegmentKind::FreeRoll, SegmentKind::Standing];
+    let kinds = [
+        SegmentKind::Airborne,
+        SegmentKind::FreeRoll,
+        SegmentKind::Standing,
+    ];
     let mut set = FactorSet::default();
     let mut factors = Vec::new();
     for (j, k) in FactorKind::ALL.iter().enumerate() {
@@ -436,5 +453,94 @@ pub fn fit(rows: &[Row], segments: &[Segment], weight_n: f64, chord_m: f64, limi
         condition_number: last.as_ref().map_or(f64::NAN, |s| s.cond),
         group_rms: rms,
         notes,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(group: usize, frame: usize, a: [f64; NF], truth: &[f64; NF], noise: f64) -> Row {
+        // r(theta) = r0 + a . (theta - theta0) vanishes at `truth`.
+        let r0 = -(0..NF)
+            .map(|j| a[j] * (truth[j] - FactorKind::ALL[j].identity()))
+            .sum::<f64>()
+            + noise;
+        Row {
+            group,
+            kind: SegmentKind::Airborne,
+            frame,
+            r0,
+            a,
+            rr_sens: 0.0,
+        }
+    }
+
+    fn truth() -> [f64; NF] {
+        let mut t: [f64; NF] = std::array::from_fn(|j| FactorKind::ALL[j].identity());
+        t[0] = 1.1; // lift
+        t[1] = 0.9; // drag
+        t
+    }
+
+    #[test]
+    fn separable_factors_are_recovered_with_a_sigma_that_covers_the_error() {
+        let t = truth();
+        let mut rows = Vec::new();
+        for k in 0..400 {
+            let x = k as f64 / 400.0;
+            let mut a = [0.0; NF];
+            a[0] = 1000.0 * (1.0 + x);
+            a[1] = 800.0 * (1.0 + 3.0 * x * x);
+            // Deterministic, zero-mean "noise" of 20 N.
+            let noise = 20.0 * (k as f64 * 2.39996).sin();
+            rows.push(row(0, k, a, &t, noise));
+        }
+        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default());
+        for j in [0, 1] {
+            let r = &f.factors[j];
+            assert_eq!(r.status, FactorStatus::Identified, "{}", r.name);
+            let s = r.sigma.unwrap();
+            assert!(
+                (r.value - t[j]).abs() < 3.0 * s && s < 0.05,
+                "{} {} +- {s}",
+                r.name,
+                r.value
+            );
+        }
+        // Factors with no term are refused as such.
+        assert_eq!(f.factors[3].reason.as_deref(), Some(ZERO_TERM));
+    }
+
+    #[test]
+    fn collinear_factors_are_refused_by_priority_and_bounds_are_reported() {
+        let t = truth();
+        let mut rows = Vec::new();
+        for k in 0..400 {
+            let mut a = [0.0; NF];
+            a[1] = 800.0 + (k % 7) as f64;
+            a[3] = -(800.0 + (k % 7) as f64) * 0.999; // thrust: nearly opposite to drag
+            rows.push(row(0, k, a, &t, 0.0));
+        }
+        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default());
+        assert_eq!(f.factors[3].status, FactorStatus::Refused);
+        assert!(f.factors[3]
+            .reason
+            .as_deref()
+            .unwrap()
+            .contains("not separable from drag_scale"));
+        // A drag 3x the file's is outside [0.5, 2]: fixed at 2 and reported.
+        let mut t3 = t;
+        t3[1] = 3.0;
+        let rows: Vec<Row> = (0..100)
+            .map(|k| {
+                let mut a = [0.0; NF];
+                a[1] = 800.0 + k as f64;
+                row(0, k, a, &t3, 0.0)
+            })
+            .collect();
+        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default());
+        assert_eq!(f.factors[1].status, FactorStatus::AtBound);
+        assert_eq!(f.factors[1].value, 2.0);
     }
 }

@@ -45,6 +45,10 @@ pub struct CalibrationConfig {
     /// Apply the pitching-moment trim identified on the approach to the
     /// whole recording (default true).
     pub apply_pitch_trim: bool,
+    /// Use airborne segments (default true). Set false when the angle of
+    /// attack is not recorded but derived from pitch (valid on the ground
+    /// only): the airborne aerodynamics would be evaluated at a wrong alpha.
+    pub use_airborne: bool,
 }
 
 impl Default for CalibrationConfig {
@@ -53,6 +57,7 @@ impl Default for CalibrationConfig {
             rolling_resistance_sigma_fraction: 0.25,
             limits: CalibrationLimits::default(),
             apply_pitch_trim: true,
+            use_airborne: true,
         }
     }
 }
@@ -81,7 +86,10 @@ impl Calibration {
     }
 
     pub fn factor(&self, k: FactorKind) -> &FactorResult {
-        self.factors.iter().find(|f| f.kind == k).expect("every kind is reported")
+        self.factors
+            .iter()
+            .find(|f| f.kind == k)
+            .expect("every kind is reported")
     }
 
     /// The calibrated aircraft: the aerodynamic factors applied and the
@@ -116,7 +124,9 @@ impl Calibration {
         }
         let bias = |k: FactorKind| {
             let f = self.factor(k);
-            (f.status == FactorStatus::Identified).then_some(f.sigma).flatten()
+            (f.status == FactorStatus::Identified)
+                .then_some(f.sigma)
+                .flatten()
         };
         if let (Some(x), Some(z)) = (bias(FactorKind::AccelBiasX), bias(FactorKind::AccelBiasZ)) {
             u.specific_force_bias_mps2 = x.max(z);
@@ -172,10 +182,14 @@ pub fn calibrate(
         let r = rolling_coefficients(aircraft, 0.0);
         (r[0] + r[1] + r[2]) / 3.0
     };
-    let segments = find_segments(config, samples, &prior, rr_mean);
-    let mut rows = Vec::new();
+    let mut segments = find_segments(config, samples, &prior, rr_mean);
     let mut notes = Vec::new();
-    if segments.iter().all(|s| s.kind != SegmentKind::Airborne) {
+    if !cal.use_airborne && segments.iter().any(|s| s.kind == SegmentKind::Airborne) {
+        segments.retain(|s| s.kind != SegmentKind::Airborne);
+        notes.push("airborne segments not used: the angle of attack is not recorded (derived from pitch, valid on the ground only)".to_string());
+    }
+    let mut rows = Vec::new();
+    if notes.is_empty() && segments.iter().all(|s| s.kind != SegmentKind::Airborne) {
         notes.push(if samples.iter().all(|s| s.on_ground.is_none()) {
             "no airborne segment: the recording has no air/ground discrete".to_string()
         } else {
@@ -201,16 +215,16 @@ pub fn calibrate(
                 match seg.kind {
                     SegmentKind::Airborne => {
                         let q0 = air_quantities(&prior[f]);
-                        for c in 0..3 {
+                        for (c, q) in q0.iter().enumerate() {
                             let mut a = [0.0; lsq::NF];
                             for (j, k) in FactorKind::ALL.iter().enumerate() {
-                                a[j] = (air_quantities(&runs[j][f])[c] - q0[c]) / k.step();
+                                a[j] = (air_quantities(&runs[j][f])[c] - q) / k.step();
                             }
                             rows.push(lsq::Row {
                                 group: c,
                                 kind: seg.kind,
                                 frame: f,
-                                r0: q0[c],
+                                r0: *q,
                                 a,
                                 rr_sens: 0.0,
                             });
@@ -242,8 +256,14 @@ pub fn calibrate(
                         let f_ned = c_nb * s.specific_force_body_mps2;
                         let ex = c_nb * Vec3::<Body>::new(1.0, 0.0, 0.0);
                         let ez = c_nb * Vec3::<Body>::new(0.0, 0.0, 1.0);
-                        let ix = FactorKind::ALL.iter().position(|k| *k == FactorKind::AccelBiasX).unwrap();
-                        let iz = FactorKind::ALL.iter().position(|k| *k == FactorKind::AccelBiasZ).unwrap();
+                        let ix = FactorKind::ALL
+                            .iter()
+                            .position(|k| *k == FactorKind::AccelBiasX)
+                            .unwrap();
+                        let iz = FactorKind::ALL
+                            .iter()
+                            .position(|k| *k == FactorKind::AccelBiasZ)
+                            .unwrap();
                         let mut ax = [0.0; lsq::NF];
                         ax[ix] = -m * along(ex);
                         ax[iz] = -m * along(ez);
@@ -269,15 +289,26 @@ pub fn calibrate(
         }
     }
     let weight_n = aircraft.mass.mass_kg * crate::G0_MPS2;
-    let mut fit = lsq::fit(&rows, &segments, weight_n, aircraft.geometry.mean_chord_m, &cal.limits);
+    let mut fit = lsq::fit(
+        &rows,
+        &segments,
+        weight_n,
+        aircraft.geometry.mean_chord_m,
+        &cal.limits,
+    );
     if config.use_external_aero {
         for f in fit.factors.iter_mut() {
             if matches!(
                 f.kind,
-                FactorKind::LiftScale | FactorKind::DragScale | FactorKind::GroundDragScale | FactorKind::PitchTrim
+                FactorKind::LiftScale
+                    | FactorKind::DragScale
+                    | FactorKind::GroundDragScale
+                    | FactorKind::PitchTrim
             ) && f.status != FactorStatus::Refused
             {
-                f.refuse("external aerodynamics configured: the built-in model's factors do not apply".into());
+                f.refuse(
+                    "external aerodynamics configured: the built-in model's factors do not apply".into(),
+                );
                 fit.set.set(f.kind, f.kind.identity());
             }
         }

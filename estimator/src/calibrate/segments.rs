@@ -33,7 +33,8 @@ pub const BRAKE_OFF_FRACTION: f64 = 0.05;
 pub const FREE_ROLL_MAX_SLIP: f64 = 0.03;
 pub const FREE_ROLL_MIN_SPEED_MPS: f64 = 3.0;
 pub const DECEL_BRAKE_MARGIN: f64 = 0.05;
-pub const STANDING_MAX_SPEED_MPS: f64 = 0.3;
+/// 0.5 m/s (1 kt): an inertial ground speed at rest drifts by a fraction of a knot.
+pub const STANDING_MAX_SPEED_MPS: f64 = 0.5;
 pub const FREE_ROLL_SETTLE_S: f64 = 0.5;
 pub const MIN_SEGMENT_S: f64 = 1.0;
 
@@ -85,7 +86,8 @@ fn braking(s: &FdrSample, max_bp: f64) -> bool {
     let skid = s.antiskid_active == Some(true);
     let slip = s.main_wheel_speed_mps.is_some_and(|w| {
         s.ground_speed_mps > FREE_ROLL_MIN_SPEED_MPS
-            && w.iter().any(|v| (s.ground_speed_mps - v) / s.ground_speed_mps > FREE_ROLL_MAX_SLIP)
+            && w.iter()
+                .any(|v| (s.ground_speed_mps - v) / s.ground_speed_mps > FREE_ROLL_MAX_SLIP)
     });
     bp || skid || slip
 }
@@ -109,21 +111,30 @@ fn runs(mask: &[bool]) -> Vec<(usize, usize)> {
 /// Find the segments. `prior` is the a priori estimate of the same samples
 /// (`estimate_offline` with the uncalibrated aircraft), whose status bits
 /// say which frames have every gear loaded and which are usable.
-pub fn find_segments(config: &EstimatorConfig, samples: &[FdrSample], prior: &[Estimate], rr: f64) -> Vec<Segment> {
+pub fn find_segments(
+    config: &EstimatorConfig,
+    samples: &[FdrSample],
+    prior: &[Estimate],
+    rr: f64,
+) -> Vec<Segment> {
     let n = samples.len().min(prior.len());
     let window = config.window_samples().unwrap_or(9);
     let dt = config.sample_interval_s;
     let min_frames = ((MIN_SEGMENT_S / dt).ceil() as usize).max(window / 2 + 1);
     let usable: Vec<bool> = (0..n).map(|k| prior[k].status & UNUSABLE == 0).collect();
-    let evidence = samples
-        .iter()
-        .any(|s| s.brake_pressure_pa.is_some() || s.antiskid_active.is_some() || s.main_wheel_speed_mps.is_some());
+    let evidence = samples.iter().any(|s| {
+        s.brake_pressure_pa.is_some() || s.antiskid_active.is_some() || s.main_wheel_speed_mps.is_some()
+    });
     let loaded = |k: usize| {
         samples[k].on_ground != Some(false)
             && prior[k].status & (status::LOW_TOTAL_LOAD | status::AIRBORNE) == 0
     };
     let air: Vec<bool> = (0..n)
-        .map(|k| usable[k] && samples[k].on_ground == Some(false) && samples[k].true_airspeed_mps > MIN_AIRBORNE_TAS_MPS)
+        .map(|k| {
+            usable[k]
+                && samples[k].on_ground == Some(false)
+                && samples[k].true_airspeed_mps > MIN_AIRBORNE_TAS_MPS
+        })
         .collect();
     let mut free: Vec<bool> = (0..n)
         .map(|k| {
@@ -177,6 +188,6 @@ pub fn find_segments(config: &EstimatorConfig, samples: &[FdrSample], prior: &[E
             }
         }
     }
-    out.sort_by(|x, y| x.first.cmp(&y.first));
+    out.sort_by_key(|x| x.first);
     out
 }
