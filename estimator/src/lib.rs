@@ -20,6 +20,7 @@
 pub mod aero;
 pub mod aircraft;
 pub mod atmosphere;
+pub mod calibrate;
 pub mod equilibrium;
 pub mod estimator;
 pub mod filter;
