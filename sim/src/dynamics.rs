@@ -693,7 +693,9 @@ impl Simulator {
                 let x_r = c * Vec3::<Body>::new(1.0, 0.0, 0.0);
                 let heading_sin_cos = x_r.y().atan2(x_r.x()).sin_cos();
                 for (i, leg) in self.gear.iter().enumerate() {
-                    let out = leg.evaluate(
+                    // The surface and the tyres were validated in `new`
+                    // (`CombinedCurve::new`).
+                    let out = leg.evaluate_validated(
                         &self.scenario.runway.surface,
                         &body,
                         &LegInputs {
@@ -938,7 +940,7 @@ impl Simulator {
         let surface = &self.scenario.runway.surface;
         let rolling = |k: &LegKinematics, i: usize| {
             if k.normal_load_n > 0.0 {
-                tyre::rolling_resistance(
+                tyre::rolling_resistance_validated(
                     surface,
                     &self.gear[i].tyre,
                     k.vx_mps.hypot(k.vy_mps),

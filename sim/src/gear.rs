@@ -204,6 +204,22 @@ impl GearLeg {
 
     /// Forces, moments, wheel and slip rates and the truth of this leg.
     pub fn evaluate(&self, surface: &Surface, b: &BodyState, u: &LegInputs) -> LegOutputs {
+        self.evaluate_impl::<true>(surface, b, u)
+    }
+
+    /// [`Self::evaluate`] on a surface the caller has validated together
+    /// with this leg's tyre (the simulator, once at construction): the
+    /// same model without re-validating both on every call.
+    pub(crate) fn evaluate_validated(&self, surface: &Surface, b: &BodyState, u: &LegInputs) -> LegOutputs {
+        self.evaluate_impl::<false>(surface, b, u)
+    }
+
+    fn evaluate_impl<const CHECKED: bool>(
+        &self,
+        surface: &Surface,
+        b: &BodyState,
+        u: &LegInputs,
+    ) -> LegOutputs {
         let c = b.c_runway_body;
         let k = self.kinematics(b, u.steering_rad);
         let n = k.normal_load_n;
@@ -218,14 +234,22 @@ impl GearLeg {
             // transient slip is the tread deflection over sigma, so the
             // slip curve is evaluated at a small floor speed instead.
             let v_curve = speed.max(TYRE_CURVE_MIN_SPEED_MPS);
-            let cf = tyre::combined_coefficients(surface, slip.abs(), alpha, v_curve, n, &self.tyre)
-                .unwrap_or(tyre::CombinedFriction {
-                    longitudinal: 0.0,
-                    lateral: 0.0,
-                });
-            let rr = tyre::rolling_resistance(surface, &self.tyre, speed, n)
-                .map(|r| r.total())
-                .unwrap_or(0.0);
+            let cf = if CHECKED {
+                tyre::combined_coefficients(surface, slip.abs(), alpha, v_curve, n, &self.tyre)
+            } else {
+                tyre::combined_coefficients_validated(surface, slip.abs(), alpha, v_curve, n, &self.tyre)
+            }
+            .unwrap_or(tyre::CombinedFriction {
+                longitudinal: 0.0,
+                lateral: 0.0,
+            });
+            let rr = if CHECKED {
+                tyre::rolling_resistance(surface, &self.tyre, speed, n)
+            } else {
+                tyre::rolling_resistance_validated(surface, &self.tyre, speed, n)
+            }
+            .map(|r| r.total())
+            .unwrap_or(0.0);
             (cf.longitudinal * slip.signum(), cf.lateral, rr)
         } else {
             (0.0, 0.0, 0.0)

@@ -193,6 +193,19 @@ pub fn braking_coefficient_with(
 ) -> Result<BrakingFriction, InvalidParameter> {
     surface.validate()?;
     tyre.validate()?;
+    braking_coefficient_validated(curve, surface, slip_ratio, speed_mps, load_n, tyre)
+}
+
+/// [`braking_coefficient_with`] for a surface and tyre the caller has
+/// already validated: the same formulas and input checks.
+pub(crate) fn braking_coefficient_validated(
+    curve: &SlipCurve,
+    surface: &Surface,
+    slip_ratio: f64,
+    speed_mps: f64,
+    load_n: f64,
+    tyre: &Tyre,
+) -> Result<BrakingFriction, InvalidParameter> {
     check_dynamic_inputs(speed_mps, load_n)?;
     if !slip_ratio.is_finite() || !(0.0..=1.0).contains(&slip_ratio) {
         return Err(InvalidParameter::new(

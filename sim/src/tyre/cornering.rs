@@ -16,7 +16,9 @@
 //! lateral tyre force is `-mu_y * load` along y (it opposes the lateral
 //! sliding); the longitudinal force is `-mu_x * load` along x.
 
-use super::braking::{braking_coefficient, pressure_factor, BrakingFriction, THESIS_SLIP_CURVE};
+use super::braking::{
+    braking_coefficient, braking_coefficient_validated, pressure_factor, BrakingFriction, THESIS_SLIP_CURVE,
+};
 use super::{check_dynamic_inputs, InvalidParameter, Surface, Tyre};
 
 /// Slip ratio used to normalise longitudinal slip. Taken from the thesis
@@ -74,6 +76,40 @@ pub fn combined_coefficients(
     load_n: f64,
     tyre: &Tyre,
 ) -> Result<CombinedFriction, InvalidParameter> {
+    combined_impl::<true>(surface, slip_ratio, slip_angle_rad, speed_mps, load_n, tyre)
+}
+
+/// [`combined_coefficients`] for a surface and tyre the caller has already
+/// validated (the simulator checks both once, at construction): the same
+/// formulas and input checks, without re-validating the parameter sets.
+pub(crate) fn combined_coefficients_validated(
+    surface: &Surface,
+    slip_ratio: f64,
+    slip_angle_rad: f64,
+    speed_mps: f64,
+    load_n: f64,
+    tyre: &Tyre,
+) -> Result<CombinedFriction, InvalidParameter> {
+    combined_impl::<false>(surface, slip_ratio, slip_angle_rad, speed_mps, load_n, tyre)
+}
+
+/// The combined model; `CHECKED` re-validates the surface and the tyre
+/// (in the braking model, so the errors come in the same order).
+fn combined_impl<const CHECKED: bool>(
+    surface: &Surface,
+    slip_ratio: f64,
+    slip_angle_rad: f64,
+    speed_mps: f64,
+    load_n: f64,
+    tyre: &Tyre,
+) -> Result<CombinedFriction, InvalidParameter> {
+    let braking = |s: f64| {
+        if CHECKED {
+            braking_coefficient(surface, s, speed_mps, load_n, tyre)
+        } else {
+            braking_coefficient_validated(&THESIS_SLIP_CURVE, surface, s, speed_mps, load_n, tyre)
+        }
+    };
     check_dynamic_inputs(speed_mps, load_n)?;
     if !slip_angle_rad.is_finite() || slip_angle_rad.abs() > MAX_SLIP_ANGLE_RAD {
         return Err(InvalidParameter::new(
@@ -94,14 +130,14 @@ pub fn combined_coefficients(
     let r = rx.hypot(ry);
     if r == 0.0 {
         // Validate the remaining inputs even when no force is produced.
-        braking_coefficient(surface, 0.0, speed_mps, load_n, tyre)?;
+        braking(0.0)?;
         return Ok(CombinedFriction {
             longitudinal: 0.0,
             lateral: 0.0,
         });
     }
     let equivalent_slip = (r * REFERENCE_PEAK_SLIP).min(1.0);
-    let BrakingFriction { mu, .. } = braking_coefficient(surface, equivalent_slip, speed_mps, load_n, tyre)?;
+    let BrakingFriction { mu, .. } = braking(equivalent_slip)?;
     Ok(CombinedFriction {
         longitudinal: mu * rx / r,
         lateral: mu * ry / r,

@@ -27,9 +27,11 @@ pub mod rolling;
 pub mod surface;
 
 pub use braking::{braking_coefficient, BrakingFriction, BrakingRegime};
+pub(crate) use cornering::combined_coefficients_validated;
 pub use cornering::{
     combined_coefficients, lateral_coefficient, CombinedCurve, CombinedFriction, CombinedWithSlope,
 };
+pub(crate) use rolling::rolling_resistance_validated;
 pub use rolling::{rolling_resistance, RollingResistance};
 pub use surface::{Surface, UnknownSurface};
 

@@ -74,6 +74,19 @@ pub fn rolling_resistance(
 ) -> Result<RollingResistance, InvalidParameter> {
     surface.validate()?;
     tyre.validate()?;
+    rolling_resistance_validated(surface, tyre, speed_mps, load_n)
+}
+
+/// [`rolling_resistance`] for a surface and tyre the caller has already
+/// validated (the simulator checks both once, at construction): the same
+/// formulas and input checks, without re-validating the parameter sets on
+/// every call of the inner loop.
+pub(crate) fn rolling_resistance_validated(
+    surface: &Surface,
+    tyre: &Tyre,
+    speed_mps: f64,
+    load_n: f64,
+) -> Result<RollingResistance, InvalidParameter> {
     check_dynamic_inputs(speed_mps, load_n)?;
     if load_n <= 0.0 {
         return Ok(RollingResistance::default());
