@@ -46,8 +46,8 @@ use crate::gear::{
 };
 use crate::rigid_body::{quaternion_rate, MassModel};
 use crate::scenario::{LandingConfig, Scenario};
-use crate::truth::aero::aero_forces;
 use crate::truth::aero::Surfaces;
+use crate::truth::aero::{aero_forces_with, SurfaceTerms};
 use crate::truth::{AeroInputs, Atmosphere, EngineState, RateLimited, TruthAircraft};
 use crate::tyre::{self, Surface};
 use crate::wind::WindField;
@@ -81,8 +81,14 @@ enum TyreForces<'a> {
     /// Longitudinal and lateral coefficients per leg held over the step
     /// (the multirate scheme's rigid-body stages: the sub-cycled wheels'
     /// mean coefficients), and the air state held over the step; the wheel
-    /// states are not differentiated.
-    Held(&'a [(f64, f64); N_GEAR], crate::truth::AirState),
+    /// states are not differentiated. The legs' kinematics at the
+    /// evaluated state when the caller has them already (the first stage,
+    /// at the step's start).
+    Held(
+        &'a [(f64, f64); N_GEAR],
+        crate::truth::AirState,
+        Option<&'a [LegKinematics; N_GEAR]>,
+    ),
 }
 
 /// Linearly implicit (Rosenbrock-type, trapezoidal weight) wheel update:
@@ -194,6 +200,9 @@ struct Controls {
     /// Engine thrust summed about the CG, body axes.
     thrust_force_body_n: Vec3<Body>,
     thrust_moment_body_n_m: Vec3<Body>,
+    /// The aerodynamic table terms at the landing's flap setting and the
+    /// held spoiler position.
+    aero_surface_terms: SurfaceTerms,
 }
 
 /// Reference density of the thrust lapse (the engines' sea-level rating).
@@ -528,6 +537,8 @@ impl Simulator {
         self.spoilers
             .update(spoiler_cmd, self.aircraft.spoilers.deploy_time_s, dt_actuators);
         self.controls.spoiler_fraction = self.spoilers.position;
+        self.controls.aero_surface_terms =
+            SurfaceTerms::at(&self.aircraft.aero, lc.flap_rad, self.controls.spoiler_fraction);
         // Engines: idle, or reverse selected `reverse_delay_s` after
         // touchdown; the throttle advances to reverse power once the doors
         // are nearly open (the reverser interlock) and returns to idle below
@@ -717,9 +728,12 @@ impl Simulator {
                     };
                 }
             }
-            TyreForces::Held(coefficients, _) => {
+            TyreForces::Held(coefficients, _, known) => {
                 for (i, leg) in self.gear.iter().enumerate() {
-                    let k = leg.kinematics(&body, if i == NOSE { u.steering_rad } else { 0.0 });
+                    let k = match known {
+                        Some(kin) => kin[i],
+                        None => leg.kinematics(&body, if i == NOSE { u.steering_rad } else { 0.0 }),
+                    };
                     let (mu_x, mu_y) = coefficients[i];
                     let (_, f_b, m_b) = leg.tyre_force(&c, &k, mu_x, mu_y);
                     tyre_f_b += f_b;
@@ -735,7 +749,7 @@ impl Simulator {
                 c_ned_runway: &self.c_ned_runway,
                 aero_reference_body_m: self.aero_reference,
                 held_air: match tyres {
-                    TyreForces::Held(_, air) => Some(air),
+                    TyreForces::Held(_, air, _) => Some(air),
                     TyreForces::Instantaneous => None,
                 },
             },
@@ -745,7 +759,7 @@ impl Simulator {
             wind,
         );
         let aero = if lc.aero_enabled {
-            aero_forces(
+            aero_forces_with(
                 &ac.aero,
                 &ac.reference,
                 self.aero_reference,
@@ -761,6 +775,7 @@ impl Simulator {
                     height_m: ad.aero_height_m,
                     surfaces: u.surfaces,
                 },
+                &u.aero_surface_terms,
             )
         } else {
             Default::default()
@@ -1007,7 +1022,7 @@ impl Simulator {
         let air = self
             .atmosphere
             .at_height(-(self.c_ned_runway * v3::<Runway>(&x0, POS)).z());
-        let held = TyreForces::Held(&mean, air);
+        let held = TyreForces::Held(&mean, air, None);
         let axpy = |a: &StateVec, k: &StateVec, s: f64| {
             let mut o = *a;
             for (oi, ki) in o.iter_mut().zip(k.iter()) {
@@ -1015,7 +1030,9 @@ impl Simulator {
             }
             o
         };
-        let (k1, _) = self.evaluate_with(t, &x0, &u, held, false);
+        // The first stage is at the step's start, whose leg kinematics
+        // (under the same steering) the sub-steps interpolated from.
+        let (k1, _) = self.evaluate_with(t, &x0, &u, TyreForces::Held(&mean, air, Some(&kin0)), false);
         let (k2, _) = self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k1, 0.5 * big_h), &u, held, false);
         let (k3, _) = self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k2, 0.5 * big_h), &u, held, false);
         let (k4, _) = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), &u, held, false);

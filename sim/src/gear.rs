@@ -168,7 +168,14 @@ impl GearLeg {
         // Wheel heading in the runway plane and the contact point's ground
         // velocity along (vx) and across (vy) it.
         let delta = steering_rad;
-        let fwd_r = *c * Vec3::<Body>::new(delta.cos(), delta.sin(), 0.0);
+        // Unsteered (the main legs, and the nose wheel centred): cos 0 and
+        // sin 0 exactly, without the trigonometry.
+        let (cos_d, sin_d) = if delta.to_bits() == 0 {
+            (1.0, 0.0)
+        } else {
+            (delta.cos(), delta.sin())
+        };
+        let fwd_r = *c * Vec3::<Body>::new(cos_d, sin_d, 0.0);
         let h = fwd_r.x().hypot(fwd_r.y()).max(MIN_HEADING_NORM);
         let e_f = Vec3::<Runway>::new(fwd_r.x() / h, fwd_r.y() / h, 0.0);
         let e_l = Vec3::<Runway>::new(-e_f.y(), e_f.x(), 0.0);

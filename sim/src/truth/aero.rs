@@ -166,8 +166,48 @@ pub struct AeroForces {
     pub coefficients: Coefficients,
 }
 
+/// The table terms that depend on the flap and spoiler positions alone:
+/// the simulator holds both over a rigid-body step, so it looks these up
+/// once per step rather than in every derivative evaluation.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SurfaceTerms {
+    pub cl_flap: f64,
+    pub cl_spoiler: f64,
+    pub cd_flap: f64,
+    pub cd_spoiler: f64,
+    pub cm_flap: f64,
+    pub cm_spoiler: f64,
+}
+
+impl SurfaceTerms {
+    /// The terms at flap deflection `flap_rad` and spoiler position
+    /// `spoiler_position` (fraction of full travel).
+    pub fn at(t: &AeroTables, flap_rad: f64, spoiler_position: f64) -> Self {
+        Self {
+            cl_flap: t.cl_flap.eval(flap_rad),
+            cl_spoiler: t.cl_spoiler.eval(spoiler_position),
+            cd_flap: t.cd_flap.eval(flap_rad),
+            cd_spoiler: t.cd_spoiler.eval(spoiler_position),
+            cm_flap: t.cm_flap.eval(flap_rad),
+            cm_spoiler: t.cm_spoiler.eval(spoiler_position),
+        }
+    }
+}
+
 /// The coefficient build-up.
 pub fn coefficients(t: &AeroTables, r: &Reference, s: &AeroInputs) -> Coefficients {
+    coefficients_with(t, r, s, &SurfaceTerms::at(t, s.flap_rad, s.spoiler_position))
+}
+
+/// [`coefficients`] with the flap and spoiler terms looked up already
+/// (`terms` must be [`SurfaceTerms::at`] `s.flap_rad`, `s.spoiler_position`).
+pub fn coefficients_with(
+    t: &AeroTables,
+    r: &Reference,
+    s: &AeroInputs,
+    terms: &SurfaceTerms,
+) -> Coefficients {
+    debug_assert_eq!(*terms, SurfaceTerms::at(t, s.flap_rad, s.spoiler_position));
     let v = s.true_airspeed_mps.max(RATE_NONDIM_MIN_SPEED_MPS);
     let w = s.body_rates_radps;
     let p_hat = w.x() * r.wing_span_m / (2.0 * v);
@@ -176,19 +216,14 @@ pub fn coefficients(t: &AeroTables, r: &Reference, s: &AeroInputs) -> Coefficien
     let h_over_b = s.height_m.max(0.0) / r.wing_span_m;
     let d = s.surfaces;
     let cl_free = t.cl_alpha.eval(s.alpha_rad)
-        + t.cl_flap.eval(s.flap_rad)
-        + t.cl_spoiler.eval(s.spoiler_position)
+        + terms.cl_flap
+        + terms.cl_spoiler
         + t.cl_q * q_hat
         + t.cl_elevator_per_rad * d.elevator_rad;
     let cl = cl_free * t.cl_ground_effect.eval(h_over_b);
     let induced = cl * cl / (std::f64::consts::PI * t.oswald_efficiency * r.aspect_ratio())
         * t.cd_induced_ground_effect.eval(h_over_b);
-    let cd = t.cd0
-        + t.cd_gear
-        + t.cd_flap.eval(s.flap_rad)
-        + t.cd_spoiler.eval(s.spoiler_position)
-        + t.cd_mach.eval(s.mach)
-        + induced;
+    let cd = t.cd0 + t.cd_gear + terms.cd_flap + terms.cd_spoiler + t.cd_mach.eval(s.mach) + induced;
     Coefficients {
         cl,
         cd,
@@ -199,8 +234,8 @@ pub fn coefficients(t: &AeroTables, r: &Reference, s: &AeroInputs) -> Coefficien
             + t.cl_roll_aileron_per_rad * d.aileron_rad
             + t.cl_roll_rudder_per_rad * d.rudder_rad,
         c_pitch: t.cm_alpha.eval(s.alpha_rad)
-            + t.cm_flap.eval(s.flap_rad)
-            + t.cm_spoiler.eval(s.spoiler_position)
+            + terms.cm_flap
+            + terms.cm_spoiler
             + t.cm_ground_effect.eval(h_over_b)
             + t.cm_q * q_hat
             + t.cm_elevator_per_rad * d.elevator_rad,
@@ -228,7 +263,25 @@ fn wind_to_body(alpha_rad: f64, beta_rad: f64, v: [f64; 3]) -> Vec3<Body> {
 /// Force and moment about the CG; `arp_from_cg` is the aerodynamic reference
 /// point relative to the CG.
 pub fn aero_forces(t: &AeroTables, r: &Reference, arp_from_cg: Vec3<Body>, s: &AeroInputs) -> AeroForces {
-    let c = coefficients(t, r, s);
+    aero_forces_with(
+        t,
+        r,
+        arp_from_cg,
+        s,
+        &SurfaceTerms::at(t, s.flap_rad, s.spoiler_position),
+    )
+}
+
+/// [`aero_forces`] with the flap and spoiler terms looked up already (see
+/// [`coefficients_with`]).
+pub fn aero_forces_with(
+    t: &AeroTables,
+    r: &Reference,
+    arp_from_cg: Vec3<Body>,
+    s: &AeroInputs,
+    terms: &SurfaceTerms,
+) -> AeroForces {
+    let c = coefficients_with(t, r, s, terms);
     let qs = 0.5 * s.air_density_kg_m3 * s.true_airspeed_mps * s.true_airspeed_mps * r.wing_area_m2;
     // Wind axes: drag along -x, side force along +y, lift along -z.
     let force = wind_to_body(s.alpha_rad, s.beta_rad, [-qs * c.cd, qs * c.cy, -qs * c.cl]);
