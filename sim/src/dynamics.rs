@@ -437,6 +437,11 @@ impl Simulator {
             sim.controls.surfaces.elevator_rad = trim.elevator_rad;
         }
         sim.aero_reference = sim.aircraft.aero_reference_from_cg();
+        sim.controls.aero_surface_terms = SurfaceTerms::at(
+            &sim.aircraft.aero,
+            sim.scenario.landing.flap_rad,
+            sim.controls.spoiler_fraction,
+        );
         // The initial truth (air data for the engines), the controls from it,
         // then the truth under those controls.
         sim.refresh_truth();
