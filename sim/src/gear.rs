@@ -168,7 +168,14 @@ impl GearLeg {
         // Wheel heading in the runway plane and the contact point's ground
         // velocity along (vx) and across (vy) it.
         let delta = steering_rad;
-        let fwd_r = *c * Vec3::<Body>::new(delta.cos(), delta.sin(), 0.0);
+        // Unsteered (the main legs, and the nose wheel centred): cos 0 and
+        // sin 0 exactly, without the trigonometry.
+        let (cos_d, sin_d) = if delta.to_bits() == 0 {
+            (1.0, 0.0)
+        } else {
+            (delta.cos(), delta.sin())
+        };
+        let fwd_r = *c * Vec3::<Body>::new(cos_d, sin_d, 0.0);
         let h = fwd_r.x().hypot(fwd_r.y()).max(MIN_HEADING_NORM);
         let e_f = Vec3::<Runway>::new(fwd_r.x() / h, fwd_r.y() / h, 0.0);
         let e_l = Vec3::<Runway>::new(-e_f.y(), e_f.x(), 0.0);
@@ -204,6 +211,22 @@ impl GearLeg {
 
     /// Forces, moments, wheel and slip rates and the truth of this leg.
     pub fn evaluate(&self, surface: &Surface, b: &BodyState, u: &LegInputs) -> LegOutputs {
+        self.evaluate_impl::<true>(surface, b, u)
+    }
+
+    /// [`Self::evaluate`] on a surface the caller has validated together
+    /// with this leg's tyre (the simulator, once at construction): the
+    /// same model without re-validating both on every call.
+    pub(crate) fn evaluate_validated(&self, surface: &Surface, b: &BodyState, u: &LegInputs) -> LegOutputs {
+        self.evaluate_impl::<false>(surface, b, u)
+    }
+
+    fn evaluate_impl<const CHECKED: bool>(
+        &self,
+        surface: &Surface,
+        b: &BodyState,
+        u: &LegInputs,
+    ) -> LegOutputs {
         let c = b.c_runway_body;
         let k = self.kinematics(b, u.steering_rad);
         let n = k.normal_load_n;
@@ -218,14 +241,22 @@ impl GearLeg {
             // transient slip is the tread deflection over sigma, so the
             // slip curve is evaluated at a small floor speed instead.
             let v_curve = speed.max(TYRE_CURVE_MIN_SPEED_MPS);
-            let cf = tyre::combined_coefficients(surface, slip.abs(), alpha, v_curve, n, &self.tyre)
-                .unwrap_or(tyre::CombinedFriction {
-                    longitudinal: 0.0,
-                    lateral: 0.0,
-                });
-            let rr = tyre::rolling_resistance(surface, &self.tyre, speed, n)
-                .map(|r| r.total())
-                .unwrap_or(0.0);
+            let cf = if CHECKED {
+                tyre::combined_coefficients(surface, slip.abs(), alpha, v_curve, n, &self.tyre)
+            } else {
+                tyre::combined_coefficients_validated(surface, slip.abs(), alpha, v_curve, n, &self.tyre)
+            }
+            .unwrap_or(tyre::CombinedFriction {
+                longitudinal: 0.0,
+                lateral: 0.0,
+            });
+            let rr = if CHECKED {
+                tyre::rolling_resistance(surface, &self.tyre, speed, n)
+            } else {
+                tyre::rolling_resistance_validated(surface, &self.tyre, speed, n)
+            }
+            .map(|r| r.total())
+            .unwrap_or(0.0);
             (cf.longitudinal * slip.signum(), cf.lateral, rr)
         } else {
             (0.0, 0.0, 0.0)
