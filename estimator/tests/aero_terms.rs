@@ -59,12 +59,27 @@ fn states() -> Vec<AeroState> {
     v
 }
 
+/// The shipped file without its elevator terms: a file written before the
+/// new fields existed.
+fn old_toml() -> String {
+    DEFAULT_AIRCRAFT_TOML
+        .lines()
+        .filter(|l| !l.starts_with("cl_elevator_per_rad") && !l.starts_with("cm_elevator_per_rad"))
+        .map(|l| format!("{l}\n"))
+        .collect()
+}
+
+fn old_file() -> Aircraft {
+    Aircraft::from_toml_str(&old_toml(), "old.toml").unwrap()
+}
+
 #[test]
 fn an_old_file_gives_bit_identical_coefficients() {
-    // The shipped file has none of the new fields; even with elevator and
+    // A file with none of the new fields; even with elevator and
     // stabiliser inputs present, its coefficients are the old build-up's.
     assert!(!DEFAULT_AIRCRAFT_TOML.contains("cd_beta2"));
-    let ac = Aircraft::default_bizjet();
+    assert!(DEFAULT_AIRCRAFT_TOML.contains("cm_elevator_per_rad"));
+    let ac = old_file();
     for s in states() {
         let c = coefficients(&ac, &s);
         let (cl, cd, cm) = old_cl_cd_cm(&ac, &s);
@@ -75,14 +90,13 @@ fn an_old_file_gives_bit_identical_coefficients() {
 }
 
 fn with(extra: &str) -> Result<Aircraft, AircraftError> {
-    let text =
-        DEFAULT_AIRCRAFT_TOML.replace("[aero.ground_effect]", &format!("{extra}\n[aero.ground_effect]"));
+    let text = old_toml().replace("[aero.ground_effect]", &format!("{extra}\n[aero.ground_effect]"));
     Aircraft::from_toml_str(&text, "test.toml")
 }
 
 #[test]
 fn each_new_term_adds_what_its_field_says() {
-    let base = Aircraft::default_bizjet();
+    let base = old_file();
     let ac = with(
         "cd_alpha_per_rad = 0.05\ncd_alpha2_per_rad2 = 0.8\ncd_beta2_per_rad2 = 0.6\n\
          cl_elevator_per_rad = 0.35\ncm_elevator_per_rad = -1.2\n\

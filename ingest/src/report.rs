@@ -49,14 +49,18 @@ pub struct EstimateOptions {
 #[derive(Clone, Debug, Serialize)]
 pub struct FactorReport {
     pub name: &'static str,
-    /// "identified", "at_bound" or "refused".
+    /// "identified", "at_bound" or "prior_kept".
     pub status: estimator::calibrate::FactorStatus,
-    /// The value applied (the a priori value when refused).
+    /// The value applied (the a priori value when the prior is kept).
     pub value: f64,
+    /// Posterior one sigma (the prior's when the prior is kept).
     pub sigma: Option<f64>,
     pub a_priori: f64,
+    /// Prior one sigma: the aircraft file's declared uncertainty.
+    pub prior_sigma: f64,
     pub bounds: [f64; 2],
-    /// Why it was refused or bounded.
+    /// Why the prior was kept, the factor bounded, or only a combination
+    /// with another factor identified.
     pub reason: Option<String>,
     pub segments: Vec<&'static str>,
     pub frames: usize,
@@ -81,24 +85,16 @@ pub struct CalibrationReport {
     pub residual_rms: Vec<(String, f64)>,
     pub limits: estimator::calibrate::CalibrationLimits,
     pub notes: Vec<String>,
-    /// The a priori uncertainty fractions replaced by calibrated sigmas.
-    pub uncertainty_after: UncertaintyAfter,
-}
-
-#[derive(Clone, Debug, Serialize)]
-pub struct UncertaintyAfter {
-    pub lift_fraction: f64,
-    pub drag_fraction: f64,
-    pub thrust_fraction: f64,
-    pub specific_force_bias_mps2: f64,
+    /// Full posterior covariance of the factors (`factors` order), which
+    /// the calibrated `mu_sigma` carries in place of the aircraft file's
+    /// lift, drag, thrust and bias fractions.
+    pub covariance: Vec<Vec<f64>>,
 }
 
 fn calibration_report(
     c: &estimator::calibrate::Calibration,
     applied: bool,
-    after: &Aircraft,
 ) -> CalibrationReport {
-    let u = &after.uncertainty;
     CalibrationReport {
         applied,
         segments: c
@@ -120,6 +116,7 @@ fn calibration_report(
                 value: f.value,
                 sigma: f.sigma,
                 a_priori: f.a_priori,
+                prior_sigma: f.prior_sigma,
                 bounds: f.bounds,
                 reason: f.reason.clone(),
                 segments: f.segments.iter().map(|s| s.name()).collect(),
@@ -130,12 +127,7 @@ fn calibration_report(
         residual_rms: c.residual_rms.clone(),
         limits: estimator::calibrate::CalibrationLimits::default(),
         notes: c.notes.clone(),
-        uncertainty_after: UncertaintyAfter {
-            lift_fraction: u.lift_fraction(),
-            drag_fraction: u.drag_fraction(),
-            thrust_fraction: u.thrust_fraction,
-            specific_force_bias_mps2: u.specific_force_bias_mps2,
-        },
+        covariance: c.covariance.clone(),
     }
 }
 
@@ -398,12 +390,7 @@ pub fn estimate_recording(
                 "aircraft model self-calibrated on the recording's own segments (see calibration)".into(),
             );
         }
-        let after = if applied {
-            c.aircraft(aircraft)
-        } else {
-            aircraft.clone()
-        };
-        let report = calibration_report(&c, applied, &after);
+        let report = calibration_report(&c, applied);
         (if applied { calibrated } else { prior }, Some(report))
     };
     for (e, st) in estimates.iter_mut().zip(&asm.stale) {
@@ -797,7 +784,12 @@ pub fn text_summary(r: &Report) -> String {
                     (estimator::calibrate::FactorStatus::AtBound, _) => {
                         format!("{:.4} AT BOUND: {}", f.value, f.reason.as_deref().unwrap_or(""))
                     }
-                    _ => format!("refused: {}", f.reason.as_deref().unwrap_or("")),
+                    (_, sg) => format!(
+                        "{:.4} +- {:.4}  {}",
+                        f.value,
+                        sg.unwrap_or(f64::NAN),
+                        f.reason.as_deref().unwrap_or("not identified by this flight: prior kept")
+                    ),
                 };
                 let _ = writeln!(s, "   {:<22} {line}", f.name);
             }

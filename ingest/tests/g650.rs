@@ -81,7 +81,7 @@ fn g650_take_off_rolls_and_rolling_resistance() {
 }
 
 #[test]
-fn g650_self_calibration_identifies_thrust_and_biases_and_refuses_the_rest() {
+fn g650_self_calibration_identifies_thrust_drag_and_biases_and_keeps_the_other_priors() {
     use estimator::calibrate::FactorStatus;
     let mapping = Mapping::from_file(&repo("data/ntsb-dca11ma076-g650/486142.map.toml")).unwrap();
     let aircraft = Aircraft::from_file(&repo("estimator/aircraft/g650.toml")).unwrap();
@@ -120,8 +120,15 @@ fn g650_self_calibration_identifies_thrust_and_biases_and_refuses_the_rest() {
         assert!(b.value.abs() < 0.02 * estimator::G0_MPS2, "{b:?}");
         assert!(b.segments.contains(&"standing"), "{b:?}");
     }
-    for n in ["lift_scale", "drag_scale", "ground_drag_scale", "pitch_trim_cm"] {
-        assert_eq!(f(n).status, FactorStatus::Refused, "{n}");
+    // The long take-off free rolls narrow the drag's prior by half (the
+    // prior-weighted fit uses what they say); nothing sees lift, spoiler
+    // drag or pitch trim on the ground without alpha: their priors are kept.
+    let d = f("drag_scale");
+    assert_eq!(d.status, FactorStatus::Identified);
+    assert!((0.6..1.4).contains(&d.value) && d.sigma.unwrap() < 0.08, "{d:?}");
+    assert!(d.segments.contains(&"free_roll"), "{d:?}");
+    for n in ["lift_scale", "ground_drag_scale", "pitch_trim_cm"] {
+        assert_eq!(f(n).status, FactorStatus::PriorKept, "{n}");
         assert!(f(n).reason.is_some());
     }
     assert!(out.text.contains("calibration: applied"));

@@ -29,6 +29,7 @@
 //! | flap | 2 | 0.5 % of 0.7 rad | 0.1 deg | App. M #8 |
 //! | brake pressure L/R | 1 | 0.1 MPa | 0.05 MPa | App. M #68 |
 //! | air/ground | 0.25 | discrete | - | App. M #31 recommended |
+//! | elevator (pitch control surface) | 0.5 | 0.2 % of 50 deg = 0.1 deg | 0.1 deg | App. M #13 |
 //!
 //! The noise figures stand in for the thesis's Table 8 (its values were
 //! lost): about half an Appendix-M resolution step or a fraction of the
@@ -41,6 +42,12 @@
 //! components in g at the CG, the normal one as load factor (+1 g at rest),
 //! as recorders do. Mass is not recorded; frames carry the known landing
 //! mass. Air/ground is the main-gear weight-on-wheels discrete.
+//!
+//! The elevator is recorded as the pitch control surface position (App. M
+//! #13: 0.5 s, resolution 0.2 % of the full range, about +-25 deg; no
+//! figure in data/reference/), positive trailing edge down as the
+//! estimator's `elevator_rad`. The truth has no movable stabiliser, so
+//! `stabiliser_rad` stays 0, which is the truth's fixed incidence.
 
 use crate::dynamics::TruthSample;
 use estimator::{Aircraft, EulerAngles, FdrSample, Vec3, G0_MPS2, MAX_ENGINES};
@@ -100,6 +107,7 @@ pub enum Channel {
     BrakePressureLeft,
     BrakePressureRight,
     AirGround,
+    Elevator,
     Thrust0,
 }
 
@@ -126,6 +134,7 @@ pub fn channel_names() -> Vec<String> {
         "fdr_brake_pressure_left_pa",
         "fdr_brake_pressure_right_pa",
         "fdr_air_ground",
+        "fdr_elevator_deg",
     ]
     .iter()
     .map(|s| s.to_string())
@@ -169,6 +178,9 @@ pub struct FdrConfig {
     pub flap: ParamSpec,
     pub brake_pressure: ParamSpec,
     pub air_ground: ParamSpec,
+    /// Pitch control surface (elevator) position, deg.
+    #[serde(default = "elevator_spec")]
+    pub elevator: ParamSpec,
     /// Thrust resolution and noise as fractions of each engine's max thrust.
     pub thrust_fraction_of_max: ParamSpec,
 }
@@ -177,6 +189,10 @@ impl Default for FdrConfig {
     fn default() -> Self {
         Self::appendix_m()
     }
+}
+
+fn elevator_spec() -> ParamSpec {
+    ParamSpec::new(0.5, 0.002 * 50.0, 0.1)
 }
 
 /// Resolution improvement of [`FdrConfig::high_rate`]: three more bits.
@@ -208,6 +224,7 @@ impl FdrConfig {
             flap: ParamSpec::new(2.0, 0.005 * 0.7f64.to_degrees(), 0.1),
             brake_pressure: ParamSpec::new(1.0, 0.1e6, 0.05e6),
             air_ground: ParamSpec::new(0.25, 0.0, 0.0),
+            elevator: elevator_spec(),
             thrust_fraction_of_max: ParamSpec::new(1.0, 0.003, 0.01),
         }
     }
@@ -232,7 +249,7 @@ impl FdrConfig {
         c
     }
 
-    fn params_mut(&mut self) -> [&mut ParamSpec; 17] {
+    fn params_mut(&mut self) -> [&mut ParamSpec; 18] {
         [
             &mut self.long_accel,
             &mut self.lat_accel,
@@ -250,6 +267,7 @@ impl FdrConfig {
             &mut self.flap,
             &mut self.brake_pressure,
             &mut self.air_ground,
+            &mut self.elevator,
             &mut self.thrust_fraction_of_max,
         ]
     }
@@ -275,6 +293,7 @@ impl FdrConfig {
             self.brake_pressure,
             self.brake_pressure,
             self.air_ground,
+            self.elevator,
         ];
         s[..base.len()].copy_from_slice(&base);
         for i in 0..MAX_ENGINES {
@@ -411,6 +430,7 @@ impl FdrRecorder {
                     0.0
                 }
             }
+            c if c == Channel::Elevator as usize => t.elevator_rad.to_degrees(),
             c => t.net_thrust_n[c - Channel::Thrust0 as usize],
         }
     }
@@ -492,8 +512,9 @@ impl FdrRecorder {
             mass_kg: self.mass_kg,
             flap_rad: g(Channel::Flap).to_radians(),
             spoiler_fraction: g(Channel::Spoiler),
-            // This recorder has no pitch-control channels.
-            elevator_rad: 0.0,
+            elevator_rad: g(Channel::Elevator).to_radians(),
+            // The truth's stabiliser is fixed (its incidence is in the
+            // aerodynamic tables): nothing to record.
             stabiliser_rad: 0.0,
             brake_pressure_pa: Some([g(Channel::BrakePressureLeft), g(Channel::BrakePressureRight)]),
             // Appendix M records neither wheel speeds nor the antiskid

@@ -67,6 +67,21 @@ fn main() {
                 .count() as f64
                 / v.len() as f64
         };
+        // Against the calibrated correct-file estimate: what the data say
+        // whatever the file (the shipped file is not the simulator's truth).
+        let (wa, ra, ma) = stats(&|o| o.calibrated / o.nominal_calibrated - 1.0);
+        let cover_a = |k: f64| {
+            v.iter()
+                .filter(|(_, o)| (o.calibrated - o.nominal_calibrated).abs() <= k * o.calibrated_sigma)
+                .count() as f64
+                / v.len() as f64
+        };
+        let (_, _, tn) = stats(&|o| o.nominal / o.truth - 1.0);
+        let (_, _, tc) = stats(&|o| o.nominal_calibrated / o.truth - 1.0);
+        println!(
+            "{surface:>8}: calibrated vs calibrated correct file: worst {:.2} % rms {:.2} % mean {:+.2} %, within 1/2 sigma {:.0} / {:.0} % | correct file vs the truth's mean full-braking mu: uncalibrated {:+.2} %, calibrated {:+.2} %",
+            100.0 * wa, 100.0 * ra, 100.0 * ma, 100.0 * cover_a(1.0), 100.0 * cover_a(2.0), 100.0 * tn, 100.0 * tc
+        );
         let nominal_mean = v.iter().map(|(_, o)| o.nominal).sum::<f64>() / v.len() as f64;
         println!(
             "{surface:>8}: mean braking mu {nominal_mean:.4} (correct file) | change with the perturbed file: uncalibrated worst {:.2} % rms {:.2} % mean {:+.2} % | calibrated worst {:.2} % rms {:.2} % mean {:+.2} % | correct file, calibration changes it by at most {:.3} % | calibrated change within 1/2 sigma: {:.0} / {:.0} %",

@@ -37,15 +37,11 @@ pub const ZERO_TERM: &str =
 /// Thresholds and bounds (state them in reports).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct CalibrationLimits {
-    /// Largest condition number of the column-scaled normal matrix (100:
-    /// two factors whose columns correlate above 0.98 are not separated).
-    pub max_condition_number: f64,
-    /// Largest sigma of a scale factor for it to be used (0.1).
-    pub max_scale_sigma: f64,
-    /// Largest sigma of an accelerometer bias (m/s^2; 0.01 g).
-    pub max_bias_sigma_mps2: f64,
-    /// Largest sigma of the pitch trim (0.02 in Cm).
-    pub max_trim_sigma: f64,
+    /// A factor whose posterior sigma is above this fraction of its prior
+    /// sigma is "not identified by this flight": the data have added less
+    /// than a fifth to what the aircraft file already said, so its a priori
+    /// value is kept (0.8).
+    pub max_posterior_prior_ratio: f64,
     /// Bounds of the scale factors ([0.5, 2]).
     pub scale_bounds: [f64; 2],
     /// Bound of the biases (+-0.05 g).
@@ -57,10 +53,7 @@ pub struct CalibrationLimits {
 impl Default for CalibrationLimits {
     fn default() -> Self {
         Self {
-            max_condition_number: 100.0,
-            max_scale_sigma: 0.1,
-            max_bias_sigma_mps2: 0.01 * crate::G0_MPS2,
-            max_trim_sigma: 0.02,
+            max_posterior_prior_ratio: 0.8,
             scale_bounds: [0.5, 2.0],
             bias_bound_mps2: 0.05 * crate::G0_MPS2,
             trim_bound: 0.1,
@@ -69,13 +62,6 @@ impl Default for CalibrationLimits {
 }
 
 impl CalibrationLimits {
-    fn sigma_limit(&self, k: FactorKind) -> f64 {
-        match k {
-            FactorKind::AccelBiasX | FactorKind::AccelBiasZ => self.max_bias_sigma_mps2,
-            FactorKind::PitchTrim => self.max_trim_sigma,
-            _ => self.max_scale_sigma,
-        }
-    }
     pub fn bounds(&self, k: FactorKind) -> [f64; 2] {
         match k {
             FactorKind::AccelBiasX | FactorKind::AccelBiasZ => [-self.bias_bound_mps2, self.bias_bound_mps2],
@@ -100,11 +86,14 @@ pub struct Row {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FactorStatus {
+    /// The posterior is markedly narrower than the prior: the flight
+    /// determines the factor.
     Identified,
     /// Fitted outside its bounds: fixed at the bound.
     AtBound,
-    /// Not identifiable from these segments: the a priori value is kept.
-    Refused,
+    /// Not identified by this flight: the a priori value is kept (its prior
+    /// sigma still enters the mu uncertainty).
+    PriorKept,
 }
 
 /// One factor's outcome.
@@ -112,15 +101,17 @@ pub enum FactorStatus {
 pub struct FactorResult {
     pub kind: FactorKind,
     pub name: &'static str,
-    /// The value applied (the a priori one when refused).
+    /// The value applied (the a priori one when the prior is kept).
     pub value: f64,
-    /// One sigma, when it was identified (none when refused or at a bound:
-    /// a bounded factor is fixed, its sigma is not known from the data).
+    /// One posterior sigma (the prior sigma when the prior is kept or the
+    /// factor is at a bound: the data do not say more about it).
     pub sigma: Option<f64>,
     pub a_priori: f64,
+    /// One sigma of the prior (the aircraft file's declared uncertainty).
+    pub prior_sigma: f64,
     pub bounds: [f64; 2],
     pub status: FactorStatus,
-    /// Why it was refused or bounded.
+    /// Why the prior was kept or the factor bounded.
     pub reason: Option<String>,
     /// Segment kinds that carry at least 5 % of its information.
     pub segments: Vec<SegmentKind>,
@@ -129,10 +120,10 @@ pub struct FactorResult {
 }
 
 impl FactorResult {
-    pub(crate) fn refuse(&mut self, reason: String) {
-        self.status = FactorStatus::Refused;
+    pub(crate) fn keep_prior(&mut self, reason: String) {
+        self.status = FactorStatus::PriorKept;
         self.value = self.a_priori;
-        self.sigma = None;
+        self.sigma = Some(self.prior_sigma);
         self.reason = Some(reason);
     }
 }
@@ -140,85 +131,159 @@ impl FactorResult {
 pub struct Fit {
     pub factors: Vec<FactorResult>,
     pub set: FactorSet,
+    /// Full posterior covariance of the factors ([`FactorKind::ALL`] order),
+    /// fixed ones (prior kept, at a bound) with their prior variance and its
+    /// effect on the free ones.
+    pub covariance: [[f64; NF]; NF],
+    /// Condition number of the column-scaled data-only normal matrix of the
+    /// identified factors (1 is perfectly separated).
     pub condition_number: f64,
     pub group_rms: [f64; NG],
     pub notes: Vec<String>,
 }
 
+#[derive(Clone)]
 enum State {
     Free,
-    Refused(String),
+    Prior(String),
     Bound(f64, String),
 }
 
 struct Solved {
     active: Vec<usize>,
     delta: Vec<f64>,
-    sigma: Vec<f64>,
-    cond: f64,
-    weakest: Vec<f64>,
+    /// Posterior sigma of each free factor from data and prior alone (no
+    /// propagated nuisance: rolling resistance, fixed factors), the measure
+    /// of how much this flight narrowed the prior.
+    own_sigma: Vec<f64>,
+    /// Posterior covariance over all NF factors.
+    cov: DMatrix<f64>,
 }
 
-/// Solve over the free factors; `fixed` offsets are already in `r0s`.
-fn solve(rows: &[Row], r0s: &[f64], w: &[f64; NG], active: &[usize]) -> Option<Solved> {
-    let n = active.len();
-    if n == 0 {
-        return None;
-    }
-    let mut nm = DMatrix::<f64>::zeros(n, n);
-    let mut b = DVector::<f64>::zeros(n);
-    let mut brr = DVector::<f64>::zeros(n);
+/// Data-only normal matrix over all factors, right-hand side, and the
+/// rolling-resistance sensitivity.
+fn normal(rows: &[Row], r0s: &[f64], w: &[f64; NG]) -> (DMatrix<f64>, DVector<f64>, DVector<f64>) {
+    let mut nm = DMatrix::<f64>::zeros(NF, NF);
+    let mut b = DVector::<f64>::zeros(NF);
+    let mut brr = DVector::<f64>::zeros(NF);
     for (row, r0) in rows.iter().zip(r0s) {
         let wg = w[row.group];
-        for (p, &i) in active.iter().enumerate() {
+        for i in 0..NF {
             let ai = row.a[i];
             if ai == 0.0 {
                 continue;
             }
-            b[p] -= wg * ai * r0;
-            brr[p] += wg * ai * row.rr_sens;
-            for (q, &j) in active.iter().enumerate() {
-                nm[(p, q)] += wg * ai * row.a[j];
+            b[i] -= wg * ai * r0;
+            brr[i] += wg * ai * row.rr_sens;
+            for j in 0..NF {
+                nm[(i, j)] += wg * ai * row.a[j];
             }
         }
     }
-    let d: Vec<f64> = (0..n).map(|p| 1.0 / nm[(p, p)].sqrt()).collect();
-    let mut s = nm.clone();
+    (nm, b, brr)
+}
+
+/// Condition number of the column-scaled matrix over `idx`.
+fn condition(nm: &DMatrix<f64>, idx: &[usize]) -> f64 {
+    let n = idx.len();
+    if n == 0 {
+        return f64::NAN;
+    }
+    let s = DMatrix::<f64>::from_fn(n, n, |p, q| {
+        let (i, j) = (idx[p], idx[q]);
+        nm[(i, j)] / (nm[(i, i)] * nm[(j, j)]).sqrt()
+    });
+    let e = s.symmetric_eigen().eigenvalues;
+    let lmin = e.iter().fold(f64::INFINITY, |m, l| m.min(*l));
+    let lmax = e.iter().fold(0.0f64, |m, l| m.max(*l));
+    if lmin > 0.0 {
+        lmax / lmin
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// MAP solve over the free factors with Gaussian priors `prior` (one sigma
+/// each, about the a priori value); fixed offsets are already in `r0s`.
+/// The fixed factors' prior variance is propagated into the free ones
+/// through the cross terms, like the rolling resistance's.
+fn solve(rows: &[Row], r0s: &[f64], w: &[f64; NG], active: &[usize], prior: &[f64; NF]) -> Solved {
+    let (nm, b, brr) = normal(rows, r0s, w);
+    let n = active.len();
+    let fixed: Vec<usize> = (0..NF).filter(|j| !active.contains(j)).collect();
+    let mut cov = DMatrix::<f64>::zeros(NF, NF);
+    for &x in &fixed {
+        cov[(x, x)] = prior[x] * prior[x];
+    }
+    if n == 0 {
+        return Solved {
+            active: vec![],
+            delta: vec![],
+            own_sigma: vec![],
+            cov,
+        };
+    }
+    let a = DMatrix::<f64>::from_fn(n, n, |p, q| {
+        nm[(active[p], active[q])] + if p == q { 1.0 / (prior[active[p]] * prior[active[p]]) } else { 0.0 }
+    });
+    // The prior makes A positive definite; Cholesky cannot fail unless a
+    // prior sigma is zero or not finite (checked by the caller).
+    let inv = a.cholesky().map(|c| c.inverse()).unwrap_or_else(|| DMatrix::zeros(n, n));
+    let bf = DVector::<f64>::from_fn(n, |p, _| b[active[p]]);
+    let brf = DVector::<f64>::from_fn(n, |p, _| brr[active[p]]);
+    let delta = &inv * bf;
+    let drr = &inv * brf;
+    // G = A^-1 N_fx: d delta_f / d theta_x = -G.
+    let nfx = DMatrix::<f64>::from_fn(n, fixed.len(), |p, q| nm[(active[p], fixed[q])]);
+    let g = &inv * nfx;
+    let px = DMatrix::<f64>::from_diagonal(&DVector::from_iterator(
+        fixed.len(),
+        fixed.iter().map(|&x| prior[x] * prior[x]),
+    ));
+    let cff = &inv + &g * &px * g.transpose() + &drr * drr.transpose();
+    let cfx = -(&g * &px);
     for p in 0..n {
         for q in 0..n {
-            s[(p, q)] *= d[p] * d[q];
+            cov[(active[p], active[q])] = cff[(p, q)];
+        }
+        for (q, &x) in fixed.iter().enumerate() {
+            cov[(active[p], x)] = cfx[(p, q)];
+            cov[(x, active[p])] = cfx[(p, q)];
         }
     }
-    let eig = s.symmetric_eigen();
-    let (mut imin, mut lmin, mut lmax) = (0, f64::INFINITY, 0.0f64);
-    for (i, l) in eig.eigenvalues.iter().enumerate() {
-        if *l < lmin {
-            lmin = *l;
-            imin = i;
-        }
-        lmax = lmax.max(*l);
-    }
-    let cond = if lmin > 0.0 { lmax / lmin } else { f64::INFINITY };
-    let weakest: Vec<f64> = eig.eigenvectors.column(imin).iter().copied().collect();
-    let inv = nm.clone().try_inverse();
-    let (delta, sigma) = match inv {
-        Some(inv) if cond.is_finite() => {
-            let delta = &inv * &b;
-            let drr = &inv * &brr;
-            let sigma = (0..n)
-                .map(|p| (inv[(p, p)] + drr[p] * drr[p]).max(0.0).sqrt())
-                .collect();
-            (delta.iter().copied().collect(), sigma)
-        }
-        _ => (vec![0.0; n], vec![f64::INFINITY; n]),
-    };
-    Some(Solved {
+    Solved {
         active: active.to_vec(),
-        delta,
-        sigma,
-        cond,
-        weakest,
-    })
+        delta: delta.iter().copied().collect(),
+        own_sigma: (0..n).map(|p| inv[(p, p)].max(0.0).sqrt()).collect(),
+        cov,
+    }
+}
+
+/// Why the data do not determine factor `j` given the others in `active`
+/// (which contains `j`): too little information of its own, or a column
+/// nearly parallel to another one's.
+fn not_identified_reason(nm: &DMatrix<f64>, active: &[usize], j: usize, prior: f64, ratio: f64) -> String {
+    let own = 1.0 / nm[(j, j)].sqrt();
+    let head = format!(
+        "not identified by this flight: prior kept (posterior sigma {:.2} of the prior {:.3e})",
+        ratio, prior
+    );
+    if !own.is_finite() || own > prior {
+        return format!("{head}: the data alone determine it to {own:.3e} only, no better than the prior");
+    }
+    let partner = active
+        .iter()
+        .filter(|&&i| i != j)
+        .map(|&i| (i, nm[(i, j)] / (nm[(i, i)] * nm[(j, j)]).sqrt()))
+        .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
+    match partner {
+        Some((i, r)) => format!(
+            "{head}: cannot be told from {} (column correlation {r:.3}; condition number {:.0} of the factors still free)",
+            FactorKind::ALL[i].name(),
+            condition(nm, active)
+        ),
+        None => format!("{head}: the data alone determine it to {own:.3e}"),
+    }
 }
 
 /// Per-group RMS residual and correlation inflation at the given factors.
@@ -255,23 +320,32 @@ fn group_stats(rows: &[Row], r0s: &[f64], active: &[usize], delta: &[f64]) -> ([
     (rms, infl)
 }
 
+/// Passes of the fit: the first with a priori scatter, the next ones with
+/// the residuals' own (the residuals of a shrunk fit include the prior's
+/// pull, so one re-weighting is not enough when the data are precise).
+const PASSES: usize = 4;
+
+/// The prior-weighted (MAP) least squares. `prior_sigma`: one sigma per
+/// factor from the aircraft file's declared uncertainty (positive, finite).
 pub fn fit(
     rows: &[Row],
     segments: &[Segment],
     weight_n: f64,
     chord_m: f64,
     limits: &CalibrationLimits,
+    prior_sigma: &[f64; NF],
 ) -> Fit {
     let mut state: Vec<State> = (0..NF).map(|_| State::Free).collect();
     for (j, st) in state.iter_mut().enumerate() {
         if rows.iter().all(|r| r.a[j].abs() < 1e-9 * weight_n) {
-            *st = State::Refused(if rows.is_empty() {
+            *st = State::Prior(if rows.is_empty() {
                 "no calibration segment (airborne, free roll or standing) in the recording".into()
             } else {
                 ZERO_TERM.into()
             });
         }
     }
+    let structural = state.clone();
     // First pass: a priori scatter (1 % of the weight; 1 % of the weight
     // times a chord for the moment), then the residuals' own.
     let mut sg = [0.01 * weight_n; NG];
@@ -280,22 +354,14 @@ pub fn fit(
     let mut last: Option<Solved> = None;
     let mut notes = Vec::new();
     let mut rms = [f64::NAN; NG];
-    for pass in 0..2 {
-        if pass == 1 {
-            // Free everything that a condition or sigma refusal took out in
-            // the first pass: the weights have changed.
-            for st in state.iter_mut() {
-                if let State::Refused(r) = st {
-                    if r != ZERO_TERM && !r.starts_with("no calibration") {
-                        *st = State::Free;
-                    }
-                }
-                if matches!(st, State::Bound(..)) {
-                    *st = State::Free;
-                }
-            }
+    let mut w = [0.0; NG];
+    for pass in 0..PASSES {
+        if pass > 0 {
+            // The weights have changed: start again from the structural state.
+            state = structural.clone();
         }
-        let w: [f64; NG] = std::array::from_fn(|g| 1.0 / (sg[g] * sg[g] * infl[g]));
+        w = std::array::from_fn(|g| 1.0 / (sg[g] * sg[g] * infl[g]));
+        let mut pass_stats = None;
         loop {
             let mut r0s: Vec<f64> = rows.iter().map(|r| r.r0).collect();
             for (j, st) in state.iter().enumerate() {
@@ -307,46 +373,27 @@ pub fn fit(
                 }
             }
             let active: Vec<usize> = (0..NF).filter(|&j| matches!(state[j], State::Free)).collect();
-            let Some(s) = solve(rows, &r0s, &w, &active) else {
-                last = None;
-                break;
-            };
-            let name = |p: usize| FactorKind::ALL[s.active[p]].name();
-            if s.cond > limits.max_condition_number {
-                // The factors that make up the weakest direction (at least
-                // half the largest share); refuse the one of lowest priority
-                // (latest in FactorKind::ALL), name the strongest other.
-                let vmax = s.weakest.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                let involved: Vec<usize> = (0..s.active.len())
-                    .filter(|p| s.weakest[*p].abs() >= 0.5 * vmax)
-                    .collect();
-                let refuse = *involved
-                    .iter()
-                    .max_by_key(|p| s.active[**p])
-                    .expect("one at least");
-                let partner = (0..s.active.len())
-                    .filter(|p| *p != refuse)
-                    .max_by(|a, b| s.weakest[*a].abs().total_cmp(&s.weakest[*b].abs()))
-                    .map_or("the rest", name);
-                state[s.active[refuse]] = State::Refused(format!(
-                    "not separable from {partner} in these segments: condition number {:.0} above {:.0}",
-                    s.cond, limits.max_condition_number
-                ));
-                continue;
-            }
+            let s = solve(rows, &r0s, &w, &active, prior_sigma);
+            // Prior kept: the factor whose posterior is least narrowed, one
+            // at a time (keeping one changes the others' posteriors).
             let worst = (0..s.active.len())
-                .map(|p| (p, s.sigma[p] / limits.sigma_limit(FactorKind::ALL[s.active[p]])))
+                .map(|p| {
+                    (p, s.own_sigma[p] / prior_sigma[s.active[p]])
+                })
                 .max_by(|a, b| a.1.total_cmp(&b.1));
             if let Some((p, ratio)) = worst {
-                if ratio > 1.0 {
-                    let k = FactorKind::ALL[s.active[p]];
-                    state[s.active[p]] = State::Refused(format!(
-                        "sigma {:.3e} above the limit {:.3e}: these segments do not determine it",
-                        s.sigma[p],
-                        limits.sigma_limit(k)
-                    ));
+                if ratio > limits.max_posterior_prior_ratio {
+                    let j = s.active[p];
+                    let (nm, _, _) = normal(rows, &r0s, &w);
+                    state[j] = State::Prior(not_identified_reason(&nm, &s.active, j, prior_sigma[j], ratio));
                     continue;
                 }
+            }
+            // The scatter for the next pass's weights comes from the first
+            // unbounded solution: a factor fixed at a bound leaves its model
+            // error in the residuals, which would drown the rest.
+            if pass_stats.is_none() {
+                pass_stats = Some(group_stats(rows, &r0s, &s.active, &s.delta));
             }
             let out = (0..s.active.len())
                 .filter_map(|p| {
@@ -362,9 +409,9 @@ pub fn fit(
                     State::Bound(b, format!("fitted {v:.4} outside the bounds: fixed at {b}"));
                 continue;
             }
-            let (r, i) = group_stats(rows, &r0s, &s.active, &s.delta);
-            rms = r;
-            if pass == 0 {
+            rms = group_stats(rows, &r0s, &s.active, &s.delta).0;
+            let (r, i) = pass_stats.unwrap_or((rms, infl));
+            if pass + 1 < PASSES {
                 for g in 0..NG {
                     if r[g].is_finite() && r[g] > 0.0 {
                         // Floor: a thousandth of the first guess, so a
@@ -381,8 +428,6 @@ pub fn fit(
     if rows.is_empty() {
         notes.push("no segment where the tyre forces are known: nothing calibrated".into());
     }
-    // Information share per segment kind, for the attribution.
-    let w: [f64; NG] = std::array::from_fn(|g| 1.0 / (sg[g] * sg[g] * infl[g]));
     let kinds = [
         SegmentKind::Airborne,
         SegmentKind::FreeRoll,
@@ -390,7 +435,20 @@ pub fn fit(
     ];
     let mut set = FactorSet::default();
     let mut factors = Vec::new();
+    let mut covariance = [[0.0; NF]; NF];
+    if let Some(s) = &last {
+        for (i, row) in covariance.iter_mut().enumerate() {
+            for (j, c) in row.iter_mut().enumerate() {
+                *c = s.cov[(i, j)];
+            }
+        }
+    } else {
+        for (j, row) in covariance.iter_mut().enumerate() {
+            row[j] = prior_sigma[j] * prior_sigma[j];
+        }
+    }
     for (j, k) in FactorKind::ALL.iter().enumerate() {
+        // Information share per segment kind, for the attribution.
         let info: Vec<f64> = kinds
             .iter()
             .map(|kind| {
@@ -416,16 +474,17 @@ pub fn fit(
             s.active
                 .iter()
                 .position(|&a| a == j)
-                .map(|p| (k.identity() + s.delta[p], s.sigma[p]))
+                .map(|p| (k.identity() + s.delta[p], s.cov[(j, j)].max(0.0).sqrt()))
         });
         let mut r = FactorResult {
             kind: *k,
             name: k.name(),
             value: k.identity(),
-            sigma: None,
+            sigma: Some(prior_sigma[j]),
             a_priori: k.identity(),
+            prior_sigma: prior_sigma[j],
             bounds: limits.bounds(*k),
-            status: FactorStatus::Refused,
+            status: FactorStatus::PriorKept,
             reason: None,
             segments: segs,
             frames,
@@ -435,22 +494,42 @@ pub fn fit(
                 r.value = v;
                 r.sigma = Some(s);
                 r.status = FactorStatus::Identified;
+                // A strong posterior correlation: only a combination is
+                // determined (the covariance carries it into mu).
+                let partner = (0..NF)
+                    .filter(|&i| i != j && covariance[i][i] > 0.0 && covariance[j][j] > 0.0)
+                    .map(|i| (i, covariance[i][j] / (covariance[i][i] * covariance[j][j]).sqrt()))
+                    .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
+                if let Some((i, c)) = partner.filter(|p| p.1.abs() > 0.9) {
+                    r.reason = Some(format!(
+                        "partly identified: posterior correlation {c:.2} with {}, only their combination is determined",
+                        FactorKind::ALL[i].name()
+                    ));
+                }
             }
             (State::Bound(v, why), _) => {
                 r.value = *v;
                 r.status = FactorStatus::AtBound;
                 r.reason = Some(why.clone());
             }
-            (State::Refused(why), _) => r.refuse(why.clone()),
-            (State::Free, None) => r.refuse("no solution".into()),
+            (State::Prior(why), _) => r.keep_prior(why.clone()),
+            (State::Free, None) => r.keep_prior("no solution".into()),
         }
         set.set(*k, r.value);
         factors.push(r);
     }
+    let identified: Vec<usize> = last.as_ref().map_or(vec![], |s| s.active.clone());
+    let condition_number = if rows.is_empty() {
+        f64::NAN
+    } else {
+        let r0s: Vec<f64> = rows.iter().map(|r| r.r0).collect();
+        condition(&normal(rows, &r0s, &w).0, &identified)
+    };
     Fit {
         factors,
         set,
-        condition_number: last.as_ref().map_or(f64::NAN, |s| s.cond),
+        covariance,
+        condition_number,
         group_rms: rms,
         notes,
     }
@@ -496,7 +575,7 @@ mod tests {
             let noise = 20.0 * (k as f64 * 2.39996).sin();
             rows.push(row(0, k, a, &t, noise));
         }
-        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default());
+        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default(), &PRIOR);
         for j in [0, 1] {
             let r = &f.factors[j];
             assert_eq!(r.status, FactorStatus::Identified, "{}", r.name);
@@ -512,8 +591,10 @@ mod tests {
         assert_eq!(f.factors[3].reason.as_deref(), Some(ZERO_TERM));
     }
 
+    const PRIOR: [f64; NF] = [0.05, 0.05, 0.05, 0.02, 0.02, 0.02, 0.02, 0.02];
+
     #[test]
-    fn collinear_factors_are_refused_by_priority_and_bounds_are_reported() {
+    fn collinear_factors_share_the_prior_and_bounds_are_reported() {
         let t = truth();
         let mut rows = Vec::new();
         for k in 0..400 {
@@ -522,13 +603,33 @@ mod tests {
             a[3] = -(800.0 + (k % 7) as f64) * 0.999; // thrust: nearly opposite to drag
             rows.push(row(0, k, a, &t, 0.0));
         }
-        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default());
-        assert_eq!(f.factors[3].status, FactorStatus::Refused);
-        assert!(f.factors[3]
-            .reason
-            .as_deref()
-            .unwrap()
-            .contains("not separable from drag_scale"));
+        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default(), &PRIOR);
+        // Only drag - thrust is determined (-0.1). The thrust's prior is
+        // the tighter: the data do not narrow it, so it is kept, named with
+        // the factor it cannot be told from, and the drag takes the
+        // combination, correlated with the kept thrust through the prior.
+        let (d, th) = (f.factors[1].value - 1.0, f.factors[3].value - 1.0);
+        assert_eq!(f.factors[3].status, FactorStatus::PriorKept);
+        assert_eq!(th, 0.0);
+        assert!(f.factors[3].reason.as_deref().unwrap().contains("cannot be told from drag_scale"));
+        assert!((d + 0.1).abs() < 2e-3, "{d}");
+        let c = f.covariance[1][3] / (f.covariance[1][1] * f.covariance[3][3]).sqrt();
+        assert!(c > 0.9, "correlation {c}");
+        assert!(f.factors[1].reason.as_deref().unwrap().contains("thrust_scale"));
+        // A factor the data hardly see keeps its prior, with the reason.
+        let rows: Vec<Row> = (0..100)
+            .map(|k| {
+                let mut a = [0.0; NF];
+                a[0] = 1000.0;
+                a[7] = 1e-3 * (1.0 + (k % 3) as f64);
+                row(0, k, a, &t, 20.0 * (k as f64 * 2.39996).sin())
+            })
+            .collect();
+        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default(), &PRIOR);
+        assert_eq!(f.factors[0].status, FactorStatus::Identified);
+        assert_eq!(f.factors[7].status, FactorStatus::PriorKept);
+        assert_eq!(f.factors[7].value, 0.0);
+        assert!(f.factors[7].reason.as_deref().unwrap().contains("prior kept"));
         // A drag 3x the file's is outside [0.5, 2]: fixed at 2 and reported.
         let mut t3 = t;
         t3[1] = 3.0;
@@ -539,7 +640,10 @@ mod tests {
                 row(0, k, a, &t3, 0.0)
             })
             .collect();
-        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default());
+        // (A file that declares its drag to +-50 %: the data dominate.)
+        let mut wide = PRIOR;
+        wide[1] = 0.5;
+        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default(), &wide);
         assert_eq!(f.factors[1].status, FactorStatus::AtBound);
         assert_eq!(f.factors[1].value, 2.0);
     }

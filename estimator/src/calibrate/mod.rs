@@ -9,10 +9,15 @@
 //! gravity at rest. Every factor ([`factors`]) enters that residual linearly,
 //! so one weighted linear least squares over all segments identifies them
 //! together ([`lsq`]), each with a sigma from the residual variance and the
-//! normal matrix, the segments it came from and their frames. A factor the
-//! data cannot separate from another (condition number), or not determine
-//! well enough (sigma), is refused and kept at its a priori value; a factor
-//! outside its bounds is fixed at the bound and reported.
+//! normal matrix, the segments it came from and their frames. The least
+//! squares is prior-weighted (MAP): each factor has a Gaussian prior about
+//! its a priori value with the aircraft file's declared uncertainty, so a
+//! direction the flight does not see stays at the prior instead of being
+//! fitted to noise. A factor whose posterior sigma is still close to its
+//! prior's is reported "not identified by this flight: prior kept" with the
+//! reason; a factor outside its bounds is fixed at the bound and reported.
+//! The full posterior covariance goes into `mu_sigma` and `mu_braking_sigma`
+//! ([`estimate_calibrated`]).
 //!
 //! The columns of the linear model are formed by running the estimator
 //! itself ([`crate::estimate_offline`]) with each factor stepped: no second
@@ -49,6 +54,11 @@ pub struct CalibrationConfig {
     /// attack is not recorded but derived from pitch (valid on the ground
     /// only): the airborne aerodynamics would be evaluated at a wrong alpha.
     pub use_airborne: bool,
+    /// Prior one sigma of the pitch trim (in Cm). The aircraft file declares
+    /// no pitching-moment uncertainty; default 0.02, the spread of a
+    /// business jet's zero-lift pitching moment with flap setting and
+    /// centre-of-gravity position.
+    pub pitch_trim_prior_sigma: f64,
 }
 
 impl Default for CalibrationConfig {
@@ -58,6 +68,7 @@ impl Default for CalibrationConfig {
             limits: CalibrationLimits::default(),
             apply_pitch_trim: true,
             use_airborne: true,
+            pitch_trim_prior_sigma: 0.02,
         }
     }
 }
@@ -71,8 +82,11 @@ pub struct Calibration {
     /// The factors applied: identified (or at a bound) ones at their value,
     /// refused ones at the a priori value.
     pub set: FactorSet,
-    /// Condition number of the column-scaled normal matrix of the factors
-    /// finally identified (1 is perfectly separated).
+    /// Full posterior covariance of the factors, in [`FactorKind::ALL`]
+    /// order (units of the factors: 1, m/s^2, Cm).
+    pub covariance: Vec<Vec<f64>>,
+    /// Condition number of the column-scaled data-only normal matrix of the
+    /// factors finally identified (1 is perfectly separated).
     pub condition_number: f64,
     /// RMS residual per equation group after the fit (N or N m).
     pub residual_rms: Vec<(String, f64)>,
@@ -82,7 +96,7 @@ pub struct Calibration {
 impl Calibration {
     /// True when at least one factor was identified.
     pub fn any_identified(&self) -> bool {
-        self.factors.iter().any(|f| f.status != FactorStatus::Refused)
+        self.factors.iter().any(|f| f.status != FactorStatus::PriorKept)
     }
 
     pub fn factor(&self, k: FactorKind) -> &FactorResult {
@@ -92,45 +106,22 @@ impl Calibration {
             .expect("every kind is reported")
     }
 
-    /// The calibrated aircraft: the aerodynamic factors applied and the
-    /// uncertainty table's model fractions replaced by the calibrated
-    /// sigmas where the factor was identified (a refused factor keeps its a
-    /// priori sigma), so `mu_sigma` and `mu_braking_sigma` carry them.
-    pub fn aircraft(&self, ac: &Aircraft) -> Aircraft {
+    /// The calibrated aircraft: the factors applied, and the uncertainty
+    /// table's terms that the factors cover (lift, drag, thrust, x/z
+    /// accelerometer bias) set to zero, because [`estimate_calibrated`]
+    /// adds the factors' full posterior covariance instead (with
+    /// `external_aero`, the built-in model's factors do not apply and the
+    /// lift and drag fractions stay). The y bias goes with them: it does
+    /// not enter the longitudinal friction or the load split.
+    pub fn aircraft(&self, ac: &Aircraft, external_aero: bool) -> Aircraft {
         let mut out = self.set.apply_to_aircraft(ac);
-        let rel = |k: FactorKind| {
-            let f = self.factor(k);
-            (f.status != FactorStatus::Refused)
-                .then(|| f.sigma.map(|s| s / f.value.abs().max(1e-6)))
-                .flatten()
-        };
         let u = &mut out.uncertainty;
-        if let Some(l) = rel(FactorKind::LiftScale) {
-            u.lift_fraction = Some(l);
+        if !external_aero {
+            u.lift_fraction = Some(0.0);
+            u.drag_fraction = Some(0.0);
         }
-        if let Some(d) = rel(FactorKind::DragScale) {
-            let g = rel(FactorKind::GroundDragScale).unwrap_or(0.0);
-            u.drag_fraction = Some(d.max(g));
-        }
-        if let Some(t) = rel(FactorKind::ThrustScale) {
-            let rev = self.factor(FactorKind::ReverseThrustScale);
-            let r = match rel(FactorKind::ReverseThrustScale) {
-                Some(r) => r,
-                // Reverse thrust present but not calibrated: its a priori error stays.
-                None if rev.reason.as_deref() != Some(lsq::ZERO_TERM) => ac.uncertainty.thrust_fraction,
-                None => 0.0,
-            };
-            u.thrust_fraction = t.max(r);
-        }
-        let bias = |k: FactorKind| {
-            let f = self.factor(k);
-            (f.status == FactorStatus::Identified)
-                .then_some(f.sigma)
-                .flatten()
-        };
-        if let (Some(x), Some(z)) = (bias(FactorKind::AccelBiasX), bias(FactorKind::AccelBiasZ)) {
-            u.specific_force_bias_mps2 = x.max(z);
-        }
+        u.thrust_fraction = 0.0;
+        u.specific_force_bias_mps2 = 0.0;
         out
     }
 
@@ -289,12 +280,14 @@ pub fn calibrate(
         }
     }
     let weight_n = aircraft.mass.mass_kg * crate::G0_MPS2;
+    let prior_sigma = prior_sigmas(aircraft, cal);
     let mut fit = lsq::fit(
         &rows,
         &segments,
         weight_n,
         aircraft.geometry.mean_chord_m,
         &cal.limits,
+        &prior_sigma,
     );
     if config.use_external_aero {
         for f in fit.factors.iter_mut() {
@@ -304,9 +297,9 @@ pub fn calibrate(
                     | FactorKind::DragScale
                     | FactorKind::GroundDragScale
                     | FactorKind::PitchTrim
-            ) && f.status != FactorStatus::Refused
+            ) && f.status != FactorStatus::PriorKept
             {
-                f.refuse(
+                f.keep_prior(
                     "external aerodynamics configured: the built-in model's factors do not apply".into(),
                 );
                 fit.set.set(f.kind, f.kind.identity());
@@ -330,6 +323,7 @@ pub fn calibrate(
             segments,
             factors: fit.factors,
             set: fit.set,
+            covariance: fit.covariance.iter().map(|r| r.to_vec()).collect(),
             condition_number: fit.condition_number,
             residual_rms: GROUPS
                 .iter()
@@ -343,8 +337,36 @@ pub fn calibrate(
     ))
 }
 
+/// The prior one sigma of every factor, from the aircraft file's declared
+/// uncertainty (the spoiler drag increment as uncertain as the drag; both
+/// thrust directions as the recorded thrust), floored at 1e-9 so a file
+/// that declares an exact value fixes the factor instead of dividing by zero.
+fn prior_sigmas(ac: &Aircraft, cal: &CalibrationConfig) -> [f64; lsq::NF] {
+    let u = &ac.uncertainty;
+    FactorKind::ALL.map(|k| {
+        let s = match k {
+            FactorKind::LiftScale => u.lift_fraction(),
+            FactorKind::DragScale | FactorKind::GroundDragScale => u.drag_fraction(),
+            FactorKind::ThrustScale | FactorKind::ReverseThrustScale => u.thrust_fraction,
+            FactorKind::AccelBiasX | FactorKind::AccelBiasZ => u.specific_force_bias_mps2,
+            FactorKind::PitchTrim => cal.pitch_trim_prior_sigma,
+        };
+        if s.is_finite() {
+            s.max(1e-9)
+        } else {
+            1e-9
+        }
+    })
+}
+
 /// Calibrate, then estimate the recording with the calibrated aircraft and
-/// frames. Returns the calibration, the a priori and the calibrated estimates.
+/// frames. Returns the calibration, the a priori and the calibrated
+/// estimates. The calibrated `mu_sigma` and `mu_braking_sigma` are the
+/// estimator's own (noise, mass, attitude) plus `J C J^T`, with `C` the
+/// factors' full posterior covariance and `J` each frame's derivative of mu
+/// by each factor (the estimator re-run with that factor stepped about its
+/// calibrated value): correlated factors (drag and thrust on the approach)
+/// are then counted with their correlation, not as independent errors.
 pub fn estimate_calibrated(
     aircraft: &Aircraft,
     config: &EstimatorConfig,
@@ -356,6 +378,45 @@ pub fn estimate_calibrated(
         let same = prior.clone();
         return Ok((c, prior, same));
     }
-    let est = estimate_offline(c.aircraft(aircraft), config.clone(), &c.samples(samples))?;
+    let ext = config.use_external_aero;
+    let mut est = estimate_offline(c.aircraft(aircraft, ext), config.clone(), &c.samples(samples))?;
+    let mut jac: Vec<(usize, Vec<(f64, f64)>)> = Vec::new();
+    for (j, k) in FactorKind::ALL.iter().enumerate() {
+        if c.covariance[j][j] <= 0.0 || c.factor(*k).reason.as_deref() == Some(lsq::ZERO_TERM) {
+            continue;
+        }
+        let mut set = c.set;
+        set.set(*k, c.set.get(*k) + k.step());
+        let stepped = Calibration { set, ..c.clone() };
+        let run = estimate_offline(stepped.aircraft(aircraft, ext), config.clone(), &stepped.samples(samples))?;
+        let d = est
+            .iter()
+            .zip(&run)
+            .map(|(e, r)| {
+                (
+                    (r.mu_longitudinal - e.mu_longitudinal) / k.step(),
+                    (r.mu_braking - e.mu_braking) / k.step(),
+                )
+            })
+            .collect();
+        jac.push((j, d));
+    }
+    for (f, e) in est.iter_mut().enumerate() {
+        let (mut v0, mut v1) = (0.0, 0.0);
+        for (i, di) in &jac {
+            for (j, dj) in &jac {
+                let cij = c.covariance[*i][*j];
+                v0 += di[f].0 * cij * dj[f].0;
+                v1 += di[f].1 * cij * dj[f].1;
+            }
+        }
+        // NaN mu (invalid frame) leaves NaN sigmas, as the estimator's.
+        if v0.is_finite() {
+            e.mu_longitudinal_sigma = (e.mu_longitudinal_sigma.powi(2) + v0.max(0.0)).sqrt();
+        }
+        if v1.is_finite() {
+            e.mu_braking_sigma = (e.mu_braking_sigma.powi(2) + v1.max(0.0)).sqrt();
+        }
+    }
     Ok((c, prior, est))
 }
