@@ -91,10 +91,7 @@ pub struct CalibrationReport {
     pub covariance: Vec<Vec<f64>>,
 }
 
-fn calibration_report(
-    c: &estimator::calibrate::Calibration,
-    applied: bool,
-) -> CalibrationReport {
+fn calibration_report(c: &estimator::calibrate::Calibration, applied: bool) -> CalibrationReport {
     CalibrationReport {
         applied,
         segments: c
@@ -788,7 +785,9 @@ pub fn text_summary(r: &Report) -> String {
                         "{:.4} +- {:.4}  {}",
                         f.value,
                         sg.unwrap_or(f64::NAN),
-                        f.reason.as_deref().unwrap_or("not identified by this flight: prior kept")
+                        f.reason
+                            .as_deref()
+                            .unwrap_or("not identified by this flight: prior kept")
                     ),
                 };
                 let _ = writeln!(s, "   {:<22} {line}", f.name);

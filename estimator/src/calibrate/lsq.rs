@@ -224,11 +224,19 @@ fn solve(rows: &[Row], r0s: &[f64], w: &[f64; NG], active: &[usize], prior: &[f6
         };
     }
     let a = DMatrix::<f64>::from_fn(n, n, |p, q| {
-        nm[(active[p], active[q])] + if p == q { 1.0 / (prior[active[p]] * prior[active[p]]) } else { 0.0 }
+        nm[(active[p], active[q])]
+            + if p == q {
+                1.0 / (prior[active[p]] * prior[active[p]])
+            } else {
+                0.0
+            }
     });
     // The prior makes A positive definite; Cholesky cannot fail unless a
     // prior sigma is zero or not finite (checked by the caller).
-    let inv = a.cholesky().map(|c| c.inverse()).unwrap_or_else(|| DMatrix::zeros(n, n));
+    let inv = a
+        .cholesky()
+        .map(|c| c.inverse())
+        .unwrap_or_else(|| DMatrix::zeros(n, n));
     let bf = DVector::<f64>::from_fn(n, |p, _| b[active[p]]);
     let brf = DVector::<f64>::from_fn(n, |p, _| brr[active[p]]);
     let delta = &inv * bf;
@@ -377,9 +385,7 @@ pub fn fit(
             // Prior kept: the factor whose posterior is least narrowed, one
             // at a time (keeping one changes the others' posteriors).
             let worst = (0..s.active.len())
-                .map(|p| {
-                    (p, s.own_sigma[p] / prior_sigma[s.active[p]])
-                })
+                .map(|p| (p, s.own_sigma[p] / prior_sigma[s.active[p]]))
                 .max_by(|a, b| a.1.total_cmp(&b.1));
             if let Some((p, ratio)) = worst {
                 if ratio > limits.max_posterior_prior_ratio {
@@ -611,7 +617,11 @@ mod tests {
         let (d, th) = (f.factors[1].value - 1.0, f.factors[3].value - 1.0);
         assert_eq!(f.factors[3].status, FactorStatus::PriorKept);
         assert_eq!(th, 0.0);
-        assert!(f.factors[3].reason.as_deref().unwrap().contains("cannot be told from drag_scale"));
+        assert!(f.factors[3]
+            .reason
+            .as_deref()
+            .unwrap()
+            .contains("cannot be told from drag_scale"));
         assert!((d + 0.1).abs() < 2e-3, "{d}");
         let c = f.covariance[1][3] / (f.covariance[1][1] * f.covariance[3][3]).sqrt();
         assert!(c > 0.9, "correlation {c}");

@@ -388,7 +388,11 @@ pub fn estimate_calibrated(
         let mut set = c.set;
         set.set(*k, c.set.get(*k) + k.step());
         let stepped = Calibration { set, ..c.clone() };
-        let run = estimate_offline(stepped.aircraft(aircraft, ext), config.clone(), &stepped.samples(samples))?;
+        let run = estimate_offline(
+            stepped.aircraft(aircraft, ext),
+            config.clone(),
+            &stepped.samples(samples),
+        )?;
         let d = est
             .iter()
             .zip(&run)
