@@ -3,13 +3,15 @@
 //! each estimated with an aircraft file whose CL, CD, thrust and mass are
 //! all off at once (normal, sigma 13.5 %, bounded at +-27 %), with and
 //! without calibration. Reports per surface the worst-case and RMS change of
-//! the landing's mean full-braking mu_braking against the correct file, and
-//! the coverage of the calibrated sigma.
+//! the landing's mean full-braking mu_braking against the correct file and
+//! against the calibrated correct file, and the coverage of the calibrated
+//! sigma.
 //!
 //! `cargo run --release -p integration-tests --example calibration_mc -- --runs 200`
-//! (options: `--surfaces dry,wet,snow-ice`, `--bound 0.27`, `--seed 9`, `--threads 2`).
+//! (options: `--surfaces dry,wet,snow-ice`, `--bound 0.27`, `--seed 9`,
+//! `--threads 2`, `--free-roll S` touchdown to braking, default 4 s).
 
-use integration_tests::calibration::{approach_landing, draw_perturbation, evaluate, Outcome};
+use integration_tests::calibration::{approach_landing_with_free_roll, draw_perturbation, evaluate, Outcome};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -30,6 +32,8 @@ fn main() {
     let seed: u64 = arg(&args, "--seed", 9);
     let threads: usize = arg(&args, "--threads", 2);
     let surfaces: String = arg(&args, "--surfaces", "dry,wet,snow-ice".to_string());
+    // Touchdown to braking (s); 0 keeps the approach default (4 s).
+    let free_roll_s: f64 = arg(&args, "--free-roll", 0.0);
     println!("{runs} landings per surface from the approach, recorder noise/quantisation/bias on, CL, CD, thrust, mass each 1 + N(0, {:.3}) bounded at +-{bound}", bound / 2.0);
     for surface in surfaces.split(',') {
         let next = AtomicUsize::new(0);
@@ -42,7 +46,12 @@ fn main() {
                         break;
                     }
                     let run_seed = seed.wrapping_mul(1000).wrapping_add(i as u64);
-                    let (sc, opts, r) = approach_landing(surface, run_seed, true);
+                    let (sc, opts, r) = approach_landing_with_free_roll(
+                        surface,
+                        run_seed,
+                        true,
+                        (free_roll_s > 0.0).then_some(free_roll_s),
+                    );
                     let p = draw_perturbation(run_seed ^ 0x5eed, bound);
                     let o = evaluate(&sc, &opts, &r, p);
                     out.lock().unwrap().push((i, o));

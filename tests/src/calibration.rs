@@ -69,9 +69,24 @@ impl Perturbation {
 /// built-in surface, Appendix M recorder (8 Hz) with noise, quantisation
 /// and bias when `noise`.
 pub fn approach_landing(surface: &str, seed: u64, noise: bool) -> (Scenario, RunOptions, LandingResult) {
+    approach_landing_with_free_roll(surface, seed, noise, None)
+}
+
+/// [`approach_landing`] with the free roll (touchdown to braking) set to
+/// `free_roll_s` instead of the approach default.
+pub fn approach_landing_with_free_roll(
+    surface: &str,
+    seed: u64,
+    noise: bool,
+    free_roll_s: Option<f64>,
+) -> (Scenario, RunOptions, LandingResult) {
     let ac = Aircraft::default_bizjet();
     let mut sc = Scenario::thesis(Surface::builtin(surface).expect("a built-in surface"));
-    sc.landing.approach = Some(Default::default());
+    let mut approach = runway_friction_sim::autopilot::ApproachConfig::default();
+    if let Some(f) = free_roll_s {
+        approach.free_roll_s = f;
+    }
+    sc.landing.approach = Some(approach);
     let mut fdr = FdrConfig::appendix_m();
     fdr.noise = noise;
     fdr.quantise = noise;

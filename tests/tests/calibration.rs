@@ -16,7 +16,8 @@
 //!     correct-file one.
 //! (c) A small Monte Carlo of files perturbed at once in all four (bounded
 //!     normal, +-27 %), recorder noise on: every calibrated mean within two
-//!     reported sigmas of the calibrated correct-file one. The large run is
+//!     reported sigmas of the calibrated correct-file one, and their summed
+//!     change under 0.7 of the uncalibrated one. The large run is
 //!     the `calibration_mc` example, its figures in docs/estimator.md
 //!     ("Self-calibration").
 //!
@@ -79,17 +80,21 @@ fn correct_and_perturbed_aircraft_files_on_a_wet_approach_landing() {
 
 #[test]
 fn small_monte_carlo_of_perturbed_files() {
+    let (mut sum_uncal, mut sum_cal) = (0.0, 0.0);
     for (i, surface) in ["dry", "wet", "snow-ice"].iter().enumerate() {
         let seed = 100 + i as u64;
         let (sc, opts, r) = approach_landing(surface, seed, true);
         let p = draw_perturbation(seed, 0.27);
         let o = evaluate(&sc, &opts, &r, p);
+        let cal = o.calibrated / o.nominal_calibrated - 1.0;
         eprintln!(
-            "{surface}: {p:?}: uncalibrated {:+.2} %, calibrated {:+.2} % (sigma {:.2} %)",
+            "{surface}: {p:?}: uncalibrated {:+.2} %, calibrated vs calibrated correct file {:+.2} % (sigma {:.2} %)",
             100.0 * o.change_uncalibrated(),
-            100.0 * o.change_calibrated(),
+            100.0 * cal,
             100.0 * o.calibrated_sigma / o.nominal
         );
+        sum_uncal += o.change_uncalibrated().abs();
+        sum_cal += cal.abs();
         assert!(
             (o.calibrated - o.nominal_calibrated).abs() < 2.0 * o.calibrated_sigma,
             "{surface}: calibrated {:.4} vs calibrated correct-file {:.4}, sigma {:.4}",
@@ -98,4 +103,12 @@ fn small_monte_carlo_of_perturbed_files() {
             o.calibrated_sigma
         );
     }
+    // Together the three calibrated files are markedly closer (fails when
+    // calibration is not applied: then the two sums are equal).
+    assert!(
+        sum_cal < 0.7 * sum_uncal,
+        "calibrated {:.2} % vs uncalibrated {:.2} % summed over the surfaces",
+        100.0 * sum_cal,
+        100.0 * sum_uncal
+    );
 }
