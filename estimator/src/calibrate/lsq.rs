@@ -1,26 +1,29 @@
-//! The weighted linear least squares with identifiability checks.
+//! The prior-weighted (MAP) linear least squares.
 //!
 //! Model: each row's residual is affine in the factors,
 //! `r(theta) = r0 + a . (theta - theta0)`, and should vanish. Rows fall in
 //! groups (airborne force x, z, moment y; free roll; standing x, z), each
-//! with its own residual variance `s_g^2`, estimated from the first pass's
-//! residuals, and a correlation inflation `(1 + rho) / (1 - rho)` from the
-//! residuals' lag-1 autocorrelation `rho` (the window smooths neighbouring
-//! frames together and model errors are slow, so frames are not independent
-//! samples: without it the sigmas would be too small by about the root of
-//! the window). Weights `1 / (s_g^2 infl_g)`; covariance the inverse normal
-//! matrix, plus the free roll's rolling-resistance error propagated through
-//! the same solve.
+//! with its own residual variance `s_g^2`, estimated from the residuals, and
+//! a correlation inflation `(1 + rho) / (1 - rho)` from the residuals'
+//! lag-1 autocorrelation `rho` (the window smooths neighbouring frames
+//! together and model errors are slow, so frames are not independent
+//! samples). Weights `1 / (s_g^2 infl_g)`.
 //!
-//! Refusals, in this order, one factor at a time, refitting after each:
-//! 1. a factor whose term is zero in every row (nothing to fit);
-//! 2. condition number of the column-scaled normal matrix above
-//!    [`CalibrationLimits::max_condition_number`]: the factor with the
-//!    lowest priority ([`FactorKind::ALL`] order) among those with at least
-//!    half the largest share of the weakest eigenvector is refused as "not
-//!    separable" from the strongest other one;
-//! 3. a sigma above the factor's limit (the data does not determine it);
-//! 4. a value outside the bounds: fixed at the bound, reported, the others refitted.
+//! Each factor has a Gaussian prior about its a priori value with the
+//! aircraft file's declared sigma; the normal matrix gets `1 / sigma^2` on
+//! its diagonal, so a direction the data do not see stays at the prior.
+//! One factor at a time, refitting after each:
+//! 1. a factor whose term is zero in every row: prior kept (nothing to fit);
+//! 2. a factor whose posterior sigma (data and prior alone) is above
+//!    [`CalibrationLimits::max_posterior_prior_ratio`] of its prior's:
+//!    "not identified by this flight: prior kept", with the reason (too
+//!    little information of its own, or the factor it cannot be told from);
+//! 3. a value outside the bounds: fixed at the bound, reported, the others
+//!    refitted.
+//!
+//! Covariance: the posterior of the free factors, plus the free roll's
+//! rolling-resistance error and the fixed factors' prior variance
+//! propagated through the cross terms; the full matrix is returned.
 
 use super::factors::{FactorKind, FactorSet};
 use super::segments::{Segment, SegmentKind};
