@@ -43,11 +43,8 @@ pub enum FactorKind {
 }
 
 impl FactorKind {
-    /// Also the priority order: when two factors cannot be separated, the
-    /// later one is refused (aerodynamic scales before thrust, the ground
-    /// drag after the drag it refines, biases last: on the approach a
-    /// constant bias and the lift or drag look alike, and the standing
-    /// segment is what calibrates a bias).
+    /// Also the report order and the order of the covariance matrix
+    /// (aerodynamic scales, thrust, biases, trim).
     pub const ALL: [FactorKind; 8] = [
         FactorKind::LiftScale,
         FactorKind::DragScale,

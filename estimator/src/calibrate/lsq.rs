@@ -596,7 +596,7 @@ mod tests {
                 r.value
             );
         }
-        // Factors with no term are refused as such.
+        // Factors with no term keep their prior, with that reason.
         assert_eq!(f.factors[3].reason.as_deref(), Some(ZERO_TERM));
     }
 

@@ -73,14 +73,14 @@ impl Default for CalibrationConfig {
     }
 }
 
-/// The outcome: segments, every factor with its value or the reason it was
-/// refused, and the factor set to apply.
+/// The outcome: segments, every factor with its value or the reason why
+/// the prior was kept, and the factor set to apply.
 #[derive(Clone, Debug, Serialize)]
 pub struct Calibration {
     pub segments: Vec<Segment>,
     pub factors: Vec<FactorResult>,
     /// The factors applied: identified (or at a bound) ones at their value,
-    /// refused ones at the a priori value.
+    /// prior-kept ones at the a priori value.
     pub set: FactorSet,
     /// Full posterior covariance of the factors, in [`FactorKind::ALL`]
     /// order (units of the factors: 1, m/s^2, Cm).
@@ -161,7 +161,7 @@ fn free_quantity(ac: &Aircraft, s: &FdrSample, e: &Estimate) -> (f64, f64) {
 }
 
 /// Calibrate on `samples`. Returns the calibration (possibly with every
-/// factor refused, when no segment is found) and the a priori estimates.
+/// factor at its prior, when no segment is found) and the a priori estimates.
 pub fn calibrate(
     aircraft: &Aircraft,
     config: &EstimatorConfig,
