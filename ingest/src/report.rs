@@ -39,10 +39,12 @@ pub struct EstimateOptions {
     pub touchdown_distance_m: Option<f64>,
     /// Odd filter length; default spans about one second.
     pub filter_window: Option<usize>,
-    /// Turn the self-calibration off (`runway-mu estimate --no-calibrate`).
-    /// By default the aircraft model is calibrated on the recording's own
-    /// airborne, free-roll and standing segments when it has any.
-    pub no_calibrate: bool,
+    /// Self-calibrate the aircraft model on the recording's own airborne,
+    /// free-roll and standing segments (`runway-mu estimate --calibrate`).
+    /// Off by default: on simulated approach landings with the correct
+    /// aircraft file it doubles the braking-mu error (-2 % to -4 %; the
+    /// `calibration_truth` example, docs/estimator.md "Self-calibration").
+    pub calibrate: bool,
 }
 
 /// One calibration factor in the report.
@@ -239,7 +241,7 @@ pub struct Report {
     pub inputs: Vec<InputSource>,
     pub assumptions: Vec<String>,
     pub events: Vec<EventReport>,
-    /// The self-calibration; absent with `no_calibrate`.
+    /// The self-calibration; absent unless `calibrate`.
     pub calibration: Option<CalibrationReport>,
     pub rules: Rules,
 }
@@ -368,7 +370,7 @@ pub fn estimate_recording(
     assumptions.push("runway gradient 0 (level runway)".into());
     let rate = 1.0 / dt;
     let window = config.window_samples()?;
-    let (mut estimates, calibration) = if options.no_calibrate {
+    let (mut estimates, calibration) = if !options.calibrate {
         (estimate_offline(aircraft.clone(), config, samples)?, None)
     } else {
         let alpha_recorded = asm

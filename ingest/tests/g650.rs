@@ -91,14 +91,13 @@ fn g650_self_calibration_identifies_thrust_drag_and_biases_and_keeps_the_other_p
         &mapping,
         &aircraft,
         "g650.toml",
-        &EstimateOptions::default(),
+        &EstimateOptions {
+            calibrate: true,
+            ..Default::default()
+        },
     )
     .unwrap();
-    let c = out
-        .report
-        .calibration
-        .as_ref()
-        .expect("calibration on by default");
+    let c = out.report.calibration.as_ref().expect("calibration on request");
     assert!(c.applied);
     let kinds: Vec<&str> = c.segments.iter().map(|s| s.kind).collect();
     // Brake holds at rest and take-off rolls; the airborne frames after
@@ -132,16 +131,13 @@ fn g650_self_calibration_identifies_thrust_drag_and_biases_and_keeps_the_other_p
         assert!(f(n).reason.is_some());
     }
     assert!(out.text.contains("calibration: applied"));
-    // Off by request: no calibration in the report, the a priori estimate.
+    // Off by default: no calibration in the report, the a priori estimate.
     let off = estimate_file(
         &path,
         &mapping,
         &aircraft,
         "g650.toml",
-        &EstimateOptions {
-            no_calibrate: true,
-            ..Default::default()
-        },
+        &EstimateOptions::default(),
     )
     .unwrap();
     assert!(off.report.calibration.is_none());

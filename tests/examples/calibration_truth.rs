@@ -13,7 +13,9 @@ use runway_friction_sim::tyre::Surface;
 use runway_friction_sim::{estimator_config, run_landing, FdrConfig, RunOptions, Scenario};
 
 fn main() {
-    let seeds: u64 = std::env::args().nth(1).map_or(3, |s| s.parse().expect("seeds: an integer"));
+    let seeds: u64 = std::env::args()
+        .nth(1)
+        .map_or(3, |s| s.parse().expect("seeds: an integer"));
     let ac = Aircraft::default_bizjet();
     println!("surface seed | truth main-tyre mu | uncalibrated (error) | calibrated (error)");
     for surface in ["dry", "wet", "snow-ice"] {
@@ -32,17 +34,17 @@ fn main() {
             };
             let r = run_landing(&ac, &sc, &opts, |_| {}).expect("the landing runs");
             let (t0, t1) = (r.summary.full_braking_start_s, r.summary.full_braking_end_s);
-            let (fric, load) = r
-                .truth
-                .iter()
-                .filter(|t| t.time_s >= t0 && t.time_s <= t1)
-                .fold((0.0, 0.0), |(f, n), t| {
-                    let (a, b) = (&t.gear[1], &t.gear[2]);
-                    (
-                        f + a.longitudinal_friction_n + b.longitudinal_friction_n,
-                        n + a.normal_load_n + b.normal_load_n,
-                    )
-                });
+            let (fric, load) =
+                r.truth
+                    .iter()
+                    .filter(|t| t.time_s >= t0 && t.time_s <= t1)
+                    .fold((0.0, 0.0), |(f, n), t| {
+                        let (a, b) = (&t.gear[1], &t.gear[2]);
+                        (
+                            f + a.longitudinal_friction_n + b.longitudinal_friction_n,
+                            n + a.normal_load_n + b.normal_load_n,
+                        )
+                    });
             let truth = fric / load;
             let cfg = estimator_config(&ac, &sc, &opts).expect("config");
             let samples: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();

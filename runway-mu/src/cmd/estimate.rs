@@ -47,10 +47,11 @@ pub struct EstimateArgs {
     #[arg(long, value_name = "N")]
     pub filter_window: Option<usize>,
     /// Self-calibrate the aircraft model on the recording's airborne, free-roll and standing
-    /// segments (the default when the recording has any; docs/estimator.md).
+    /// segments (experimental, off by default: on simulated landings it has not yet been shown
+    /// to move the estimate towards the truth; docs/estimator.md, "Self-calibration").
     #[arg(long, conflicts_with = "no_calibrate")]
     pub calibrate: bool,
-    /// Use the aircraft file as it is, without self-calibration.
+    /// Use the aircraft file as it is, without self-calibration (the default).
     #[arg(long)]
     pub no_calibrate: bool,
 }
@@ -95,7 +96,7 @@ pub fn run(a: EstimateArgs) -> Result<(), String> {
         runway_heading_true_deg: a.runway_heading,
         touchdown_distance_m: a.touchdown_distance,
         filter_window: a.filter_window,
-        no_calibrate: a.no_calibrate,
+        calibrate: a.calibrate && !a.no_calibrate,
     };
     let out = estimate_file(
         &a.fdr,
