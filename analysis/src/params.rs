@@ -132,32 +132,11 @@ impl Param {
         let main_x = 0.5 * (aircraft.gear.left.contact_m[0] + aircraft.gear.right.contact_m[0]);
         let main_z = 0.5 * (aircraft.gear.left.contact_m[2] + aircraft.gear.right.contact_m[2]);
         match self {
-            Param::Lift => {
-                for c in [
-                    &mut a.cl0,
-                    &mut a.cl_alpha_per_rad,
-                    &mut a.cl_flap_per_rad,
-                    &mut a.cl_spoiler,
-                    &mut a.cl_q,
-                    &mut a.cl_elevator_per_rad,
-                    &mut a.cl_stabiliser_per_rad,
-                ] {
-                    *c *= k;
-                }
-            }
+            Param::Lift => a.scale_lift(k),
             Param::Drag => {
-                for c in [
-                    &mut a.cd0,
-                    &mut a.cd_gear,
-                    &mut a.cd_flap_per_rad,
-                    &mut a.cd_spoiler,
-                    &mut a.cd_induced_k,
-                    &mut a.cd_alpha_per_rad,
-                    &mut a.cd_alpha2_per_rad2,
-                    &mut a.cd_beta2_per_rad2,
-                ] {
-                    *c *= k;
-                }
+                a.scale_parasite_drag(k);
+                a.cd_spoiler *= k;
+                a.cd_induced_k *= k;
             }
             Param::SideForce => a.cy_beta_per_rad *= k,
             Param::RollMoment => {

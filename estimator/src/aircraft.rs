@@ -230,6 +230,42 @@ pub struct AeroModel {
 }
 
 impl AeroModel {
+    /// Every lift coefficient of the build-up times `k` (CL0, alpha, flap,
+    /// spoiler, pitch rate, elevator, stabiliser). One list, so that a lift
+    /// term added to the model is scaled by every user of a lift factor
+    /// (self-calibration, the sensitivity analyses).
+    pub fn scale_lift(&mut self, k: f64) {
+        for c in [
+            &mut self.cl0,
+            &mut self.cl_alpha_per_rad,
+            &mut self.cl_flap_per_rad,
+            &mut self.cl_spoiler,
+            &mut self.cl_q,
+            &mut self.cl_elevator_per_rad,
+            &mut self.cl_stabiliser_per_rad,
+        ] {
+            *c *= k;
+        }
+    }
+
+    /// The drag build-up's parasite and attitude terms times `k` (CD0, gear,
+    /// flap, alpha, alpha squared, sideslip squared). The spoiler increment
+    /// and the induced-drag factor are left to the caller, whose scaling of
+    /// them differs (self-calibration gives the spoiler its own factor and
+    /// keeps induced drag consistent with a lift scale).
+    pub fn scale_parasite_drag(&mut self, k: f64) {
+        for c in [
+            &mut self.cd0,
+            &mut self.cd_gear,
+            &mut self.cd_flap_per_rad,
+            &mut self.cd_alpha_per_rad,
+            &mut self.cd_alpha2_per_rad2,
+            &mut self.cd_beta2_per_rad2,
+        ] {
+            *c *= k;
+        }
+    }
+
     /// Spoiler effectiveness at deployment `fraction` (0..1).
     pub fn spoiler_effectiveness(&self, fraction: f64) -> f64 {
         let x = fraction.clamp(0.0, 1.0);

@@ -148,27 +148,8 @@ impl FactorSet {
         let mut out = ac.clone();
         let a = &mut out.aero;
         let (kl, kd) = (self.lift_scale, self.drag_scale);
-        for c in [
-            &mut a.cl0,
-            &mut a.cl_alpha_per_rad,
-            &mut a.cl_flap_per_rad,
-            &mut a.cl_spoiler,
-            &mut a.cl_q,
-            &mut a.cl_elevator_per_rad,
-            &mut a.cl_stabiliser_per_rad,
-        ] {
-            *c *= kl;
-        }
-        for c in [
-            &mut a.cd0,
-            &mut a.cd_gear,
-            &mut a.cd_flap_per_rad,
-            &mut a.cd_alpha_per_rad,
-            &mut a.cd_alpha2_per_rad2,
-            &mut a.cd_beta2_per_rad2,
-        ] {
-            *c *= kd;
-        }
+        a.scale_lift(kl);
+        a.scale_parasite_drag(kd);
         // The spoiler increment: the drag scale plus its own (additive).
         // Induced drag k CL^2: CL is now kl times larger, the drag must be
         // kd times the file's.
