@@ -295,25 +295,7 @@ pub fn score(run: &TruthRun, estimates: &[Estimate]) -> Score {
 /// Recorder settings with every parameter's noise sigma scaled by `scale`.
 pub fn scale_noise(fdr: &FdrConfig, scale: f64) -> FdrConfig {
     let mut c = fdr.clone();
-    for p in [
-        &mut c.long_accel,
-        &mut c.lat_accel,
-        &mut c.normal_accel,
-        &mut c.pitch,
-        &mut c.roll,
-        &mut c.heading,
-        &mut c.angle_of_attack,
-        &mut c.sideslip,
-        &mut c.airspeed,
-        &mut c.ground_speed,
-        &mut c.pressure_altitude,
-        &mut c.outside_air_temperature,
-        &mut c.spoiler,
-        &mut c.flap,
-        &mut c.brake_pressure,
-        &mut c.air_ground,
-        &mut c.thrust_fraction_of_max,
-    ] {
+    for p in c.params_mut() {
         p.noise_sigma *= scale;
     }
     c
@@ -321,38 +303,9 @@ pub fn scale_noise(fdr: &FdrConfig, scale: f64) -> FdrConfig {
 
 /// The recorder's noise per parameter: (name, sigma, unit), for the tables.
 pub fn noise_table(fdr: &FdrConfig, scale: f64) -> Vec<(&'static str, f64, &'static str)> {
-    vec![
-        (
-            "longitudinal acceleration",
-            fdr.long_accel.noise_sigma * scale,
-            "g",
-        ),
-        ("lateral acceleration", fdr.lat_accel.noise_sigma * scale, "g"),
-        ("normal acceleration", fdr.normal_accel.noise_sigma * scale, "g"),
-        ("pitch", fdr.pitch.noise_sigma * scale, "deg"),
-        ("roll", fdr.roll.noise_sigma * scale, "deg"),
-        ("heading", fdr.heading.noise_sigma * scale, "deg"),
-        ("angle of attack", fdr.angle_of_attack.noise_sigma * scale, "deg"),
-        ("sideslip", fdr.sideslip.noise_sigma * scale, "deg"),
-        ("airspeed (TAS)", fdr.airspeed.noise_sigma * scale, "kt"),
-        ("ground speed", fdr.ground_speed.noise_sigma * scale, "kt"),
-        (
-            "pressure altitude",
-            fdr.pressure_altitude.noise_sigma * scale,
-            "ft",
-        ),
-        (
-            "outside air temperature",
-            fdr.outside_air_temperature.noise_sigma * scale,
-            "K",
-        ),
-        ("ground spoiler", fdr.spoiler.noise_sigma * scale, "fraction"),
-        ("flap", fdr.flap.noise_sigma * scale, "deg"),
-        ("brake pressure", fdr.brake_pressure.noise_sigma * scale, "Pa"),
-        (
-            "net thrust per engine",
-            fdr.thrust_fraction_of_max.noise_sigma * scale,
-            "fraction of max thrust",
-        ),
-    ]
+    fdr.parameters()
+        .into_iter()
+        .filter(|(_, _, p)| p.noise_sigma > 0.0) // the discretes have none
+        .map(|(name, unit, p)| (name, p.noise_sigma * scale, unit))
+        .collect()
 }

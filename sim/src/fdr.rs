@@ -249,7 +249,39 @@ impl FdrConfig {
         c
     }
 
-    fn params_mut(&mut self) -> [&mut ParamSpec; 18] {
+    /// Every recorded parameter with its name and recorded unit, in the
+    /// order of [`Self::params_mut`]: the one list of the recorder's
+    /// parameters for tables and studies (a channel added here reaches them).
+    pub fn parameters(&self) -> [(&'static str, &'static str, &ParamSpec); 18] {
+        [
+            ("longitudinal acceleration", "g", &self.long_accel),
+            ("lateral acceleration", "g", &self.lat_accel),
+            ("normal acceleration", "g", &self.normal_accel),
+            ("pitch", "deg", &self.pitch),
+            ("roll", "deg", &self.roll),
+            ("heading", "deg", &self.heading),
+            ("angle of attack", "deg", &self.angle_of_attack),
+            ("sideslip", "deg", &self.sideslip),
+            ("airspeed (TAS)", "kt", &self.airspeed),
+            ("ground speed", "kt", &self.ground_speed),
+            ("pressure altitude", "ft", &self.pressure_altitude),
+            ("outside air temperature", "K", &self.outside_air_temperature),
+            ("ground spoiler", "fraction", &self.spoiler),
+            ("flap", "deg", &self.flap),
+            ("brake pressure", "Pa", &self.brake_pressure),
+            ("air/ground", "discrete", &self.air_ground),
+            ("elevator", "deg", &self.elevator),
+            (
+                "net thrust per engine",
+                "fraction of max thrust",
+                &self.thrust_fraction_of_max,
+            ),
+        ]
+    }
+
+    /// Every recorded parameter's spec, mutable (same order as
+    /// [`Self::parameters`]).
+    pub fn params_mut(&mut self) -> [&mut ParamSpec; 18] {
         [
             &mut self.long_accel,
             &mut self.lat_accel,
