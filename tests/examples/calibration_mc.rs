@@ -91,6 +91,19 @@ fn main() {
             "{surface:>8}: calibrated vs calibrated correct file: worst {:.2} % rms {:.2} % mean {:+.2} %, within 1/2 sigma {:.0} / {:.0} % | correct file vs the truth's mean full-braking mu: uncalibrated {:+.2} %, calibrated {:+.2} %",
             100.0 * wa, 100.0 * ra, 100.0 * ma, 100.0 * cover_a(1.0), 100.0 * cover_a(2.0), 100.0 * tn, 100.0 * tc
         );
+        if let Some((i, o)) = v.iter().max_by(|a, b| {
+            (a.1.calibrated / a.1.nominal_calibrated - 1.0)
+                .abs()
+                .total_cmp(&(b.1.calibrated / b.1.nominal_calibrated - 1.0).abs())
+        }) {
+            println!(
+                "{surface:>8}: worst run {i}: {:?}: uncalibrated {:+.2} %, calibrated {:+.2} %\n          {}",
+                o.perturbation,
+                100.0 * o.change_uncalibrated(),
+                100.0 * (o.calibrated / o.nominal_calibrated - 1.0),
+                integration_tests::calibration::describe(&o.calibration)
+            );
+        }
         let nominal_mean = v.iter().map(|(_, o)| o.nominal).sum::<f64>() / v.len() as f64;
         println!(
             "{surface:>8}: mean braking mu {nominal_mean:.4} (correct file) | change with the perturbed file: uncalibrated worst {:.2} % rms {:.2} % mean {:+.2} % | calibrated worst {:.2} % rms {:.2} % mean {:+.2} % | correct file, calibration changes it by at most {:.3} % | calibrated change within 1/2 sigma: {:.0} / {:.0} %",

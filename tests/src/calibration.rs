@@ -80,6 +80,16 @@ pub fn approach_landing_with_free_roll(
     noise: bool,
     free_roll_s: Option<f64>,
 ) -> (Scenario, RunOptions, LandingResult) {
+    landing(surface, seed, noise, free_roll_s, false)
+}
+
+fn landing(
+    surface: &str,
+    seed: u64,
+    noise: bool,
+    free_roll_s: Option<f64>,
+    keep_truth: bool,
+) -> (Scenario, RunOptions, LandingResult) {
     let ac = Aircraft::default_bizjet();
     let mut sc = Scenario::thesis(Surface::builtin(surface).expect("a built-in surface"));
     let mut approach = runway_friction_sim::autopilot::ApproachConfig::default();
@@ -96,11 +106,86 @@ pub fn approach_landing_with_free_roll(
     let opts = RunOptions {
         fdr,
         seed: wind_seed,
-        keep_truth: false,
+        keep_truth,
         ..RunOptions::default()
     };
     let r = run_landing(&ac, &sc, &opts, |_| {}).expect("the landing runs");
     (sc, opts, r)
+}
+
+/// [`approach_landing`] (noise on) keeping the simulator's truth frames,
+/// for [`truth_main_tyre_mu`].
+pub fn approach_landing_with_truth(surface: &str, seed: u64) -> (Scenario, RunOptions, LandingResult) {
+    landing(surface, seed, true, None, true)
+}
+
+/// The truth's own main-gear tyre coefficient over full braking: the mains'
+/// longitudinal friction over their normal load, summed over the truth
+/// frames between the summary's full-braking start and end (the quantity
+/// the estimator's `mu_braking` measures: like against like). Needs a
+/// landing run with `keep_truth`.
+pub fn truth_main_tyre_mu(r: &LandingResult) -> f64 {
+    let (t0, t1) = (r.summary.full_braking_start_s, r.summary.full_braking_end_s);
+    let (fric, load) =
+        r.truth
+            .iter()
+            .filter(|t| t.time_s >= t0 && t.time_s <= t1)
+            .fold((0.0, 0.0), |(f, n), t| {
+                let (a, b) = (&t.gear[1], &t.gear[2]);
+                (
+                    f + a.longitudinal_friction_n + b.longitudinal_friction_n,
+                    n + a.normal_load_n + b.normal_load_n,
+                )
+            });
+    assert!(
+        load > 0.0,
+        "no truth frames in full braking (run with keep_truth)"
+    );
+    fric / load
+}
+
+/// The correct aircraft file on one landing kept with its truth: the mean
+/// full-braking `mu_braking` uncalibrated and calibrated, and the
+/// calibration.
+pub struct TruthComparison {
+    pub truth: f64,
+    pub uncalibrated: f64,
+    pub calibrated: f64,
+    pub calibration: Calibration,
+}
+
+impl TruthComparison {
+    pub fn uncalibrated_error(&self) -> f64 {
+        self.uncalibrated / self.truth - 1.0
+    }
+    pub fn calibrated_error(&self) -> f64 {
+        self.calibrated / self.truth - 1.0
+    }
+    /// What calibration changes on the correct file.
+    pub fn change(&self) -> f64 {
+        self.calibrated / self.uncalibrated - 1.0
+    }
+}
+
+/// Estimate a landing run with the truth kept, with the correct file,
+/// uncalibrated and calibrated with `cal`.
+pub fn compare_with_truth(
+    sc: &Scenario,
+    opts: &RunOptions,
+    r: &LandingResult,
+    cal: &CalibrationConfig,
+) -> TruthComparison {
+    let ac = Aircraft::default_bizjet();
+    let cfg = estimator_config(&ac, sc, opts).expect("config");
+    let samples: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();
+    let plain = estimate_offline(ac.clone(), cfg.clone(), &samples).expect("estimate");
+    let (calibration, _, calibrated) = estimate_calibrated(&ac, &cfg, &samples, cal).expect("calibrate");
+    TruthComparison {
+        truth: truth_main_tyre_mu(r),
+        uncalibrated: braking_mean(r, &plain).0,
+        calibrated: braking_mean(r, &calibrated).0,
+        calibration,
+    }
 }
 
 /// Mean `mu_braking` and mean `mu_braking_sigma` over the valid estimates
@@ -133,6 +218,7 @@ pub struct Outcome {
     pub calibrated_sigma: f64,
     pub calibration: Calibration,
     pub truth: f64,
+    pub perturbation: Perturbation,
 }
 
 impl Outcome {
@@ -166,6 +252,7 @@ pub fn evaluate(sc: &Scenario, opts: &RunOptions, r: &LandingResult, p: Perturba
         calibrated_sigma,
         calibration,
         truth: r.summary.mu_true_mean_full_braking,
+        perturbation: p,
     }
 }
 
@@ -173,6 +260,7 @@ pub fn evaluate(sc: &Scenario, opts: &RunOptions, r: &LandingResult, p: Perturba
 pub fn describe(c: &Calibration) -> String {
     c.factors
         .iter()
+        .chain(&c.airborne_factors)
         .map(|f| match f.sigma {
             Some(s) => format!("{} {:.4}+-{:.4}", f.name, f.value, s),
             None => format!("{} {:?}", f.name, f.status),

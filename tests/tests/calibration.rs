@@ -2,28 +2,32 @@
 //! landings from the approach on the simulator, whose aerodynamics and
 //! engines are its own (sim/src/truth/), not the estimator's model.
 //!
-//! The shipped aircraft file is not the simulator's truth: with the
-//! elevator recorded, the approach says its lift is about 8.5 % high, so
-//! calibration moves even the "correct"-file estimate (by -2.7 % on this
-//! landing). The reference for a perturbed file is therefore the calibrated
-//! correct-file estimate: what the data say, whatever the file.
+//! The factors are per configuration: the ground roll uses the free roll's
+//! drag (and idle thrust where separable), the shared accelerometer biases
+//! and the file's ground lift; the approach's lift, drag, thrust and trim
+//! are reported, not applied (`calibration_truth.rs` checks why against
+//! the truth's own main-gear tyre mu).
 //!
-//! (a) With the shipped file, calibration identifies the lift scale and
-//!     moves the mean full-braking mu_braking by less than 4 %.
+//! (a) With the shipped file, the approach's lift scale is identified and
+//!     calibration moves the mean full-braking mu_braking by less than
+//!     0.3 % (issue 9's goal).
 //! (b) With a perturbed file (CL -15 %, CD +20 %, thrust -10 %, mass +5 %,
-//!     uncalibrated change above 3 %) the calibrated mean is within a fifth
-//!     of that change, and within two reported sigmas, of the calibrated
-//!     correct-file one.
-//! (c) A small Monte Carlo of files perturbed at once in all four (bounded
-//!     normal, +-27 %), recorder noise on: every calibrated mean within two
-//!     reported sigmas of the calibrated correct-file one, and their summed
-//!     change under 0.7 of the uncalibrated one. The large run is
-//!     the `calibration_mc` example, its figures in docs/estimator.md
+//!     uncalibrated change above 3 %) the free roll identifies the ground
+//!     drag, and the calibrated mean is closer to the correct-file one
+//!     (within three quarters of the uncalibrated change; measured 0.58)
+//!     and within two reported sigmas of it.
+//! (c) A small Monte Carlo, eight landings per surface, of files perturbed
+//!     at once in all four (bounded normal, +-27 %), recorder noise on:
+//!     the calibrated change against the calibrated correct file has an
+//!     rms under 0.8 of the uncalibrated one (measured about 0.6; fails
+//!     when calibration is not applied: then they are equal), and at least
+//!     20 of the 24 lie within two reported sigmas. The large run is the
+//!     `calibration_mc` example, its figures in docs/estimator.md
 //!     ("Self-calibration").
 //!
-//! Debug build: four landings from a 400 ft approach, about a minute each.
+//! Debug build: 25 landings from a 400 ft approach, about a second each.
 
-use estimator::calibrate::{FactorKind, FactorStatus};
+use estimator::calibrate::{FactorKind, FactorStatus, SegmentKind};
 use integration_tests::calibration::{approach_landing, describe, draw_perturbation, evaluate, Perturbation};
 
 #[test]
@@ -49,26 +53,33 @@ fn correct_and_perturbed_aircraft_files_on_a_wet_approach_landing() {
         o.calibrated_sigma,
         100.0 * o.change_calibrated()
     );
-    // The approach and the free roll were found and used.
-    for k in [FactorKind::LiftScale, FactorKind::DragScale] {
-        assert_eq!(o.calibration.factor(k).status, FactorStatus::Identified, "{k:?}");
-    }
+    // The approach and the free roll were found and used: the ground
+    // drag from the free roll, the lift from the approach (reported only).
+    let drag = o.calibration.factor(FactorKind::DragScale);
+    assert_eq!(drag.status, FactorStatus::Identified, "{drag:?}");
+    assert!(drag.segments.contains(&SegmentKind::FreeRoll), "{drag:?}");
+    let lift = o
+        .calibration
+        .airborne_factors
+        .iter()
+        .find(|f| f.kind == FactorKind::LiftScale)
+        .unwrap();
+    assert_eq!(lift.status, FactorStatus::Identified, "{lift:?}");
+    assert!(lift.sigma.unwrap() < 0.02, "{lift:?}");
     // (a)
     let shift = o.nominal_calibrated / o.nominal - 1.0;
     assert!(
-        shift.abs() < 0.04,
+        shift.abs() < 0.003,
         "correct file: calibration moved the braking mu by {:+.3} %",
         100.0 * shift
     );
-    let lift = o.calibration.factor(FactorKind::LiftScale);
-    assert!(lift.sigma.unwrap() < 0.02, "{lift:?}");
     // (b) The perturbation matters (the check can fail) and calibration
     // removes most of it.
     let uncal = o.perturbed - o.nominal;
     assert!(uncal.abs() > 0.03 * o.nominal, "{}", o.change_uncalibrated());
     let cal = o.calibrated - o.nominal_calibrated;
     assert!(
-        cal.abs() < 0.2 * uncal.abs(),
+        cal.abs() < 0.75 * uncal.abs(),
         "calibrated {cal:+.4} vs uncalibrated {uncal:+.4}"
     );
     assert!(
@@ -80,35 +91,39 @@ fn correct_and_perturbed_aircraft_files_on_a_wet_approach_landing() {
 
 #[test]
 fn small_monte_carlo_of_perturbed_files() {
-    let (mut sum_uncal, mut sum_cal) = (0.0, 0.0);
+    let (mut ss_uncal, mut ss_cal, mut within, mut n) = (0.0, 0.0, 0, 0);
     for (i, surface) in ["dry", "wet", "snow-ice"].iter().enumerate() {
-        let seed = 100 + i as u64;
-        let (sc, opts, r) = approach_landing(surface, seed, true);
-        let p = draw_perturbation(seed, 0.27);
-        let o = evaluate(&sc, &opts, &r, p);
-        let cal = o.calibrated / o.nominal_calibrated - 1.0;
-        eprintln!(
-            "{surface}: {p:?}: uncalibrated {:+.2} %, calibrated vs calibrated correct file {:+.2} % (sigma {:.2} %)",
-            100.0 * o.change_uncalibrated(),
-            100.0 * cal,
-            100.0 * o.calibrated_sigma / o.nominal
-        );
-        sum_uncal += o.change_uncalibrated().abs();
-        sum_cal += cal.abs();
-        assert!(
-            (o.calibrated - o.nominal_calibrated).abs() < 2.0 * o.calibrated_sigma,
-            "{surface}: calibrated {:.4} vs calibrated correct-file {:.4}, sigma {:.4}",
-            o.calibrated,
-            o.nominal_calibrated,
-            o.calibrated_sigma
-        );
+        for k in 0..8 {
+            let seed = 100 + 10 * i as u64 + k;
+            let (sc, opts, r) = approach_landing(surface, seed, true);
+            let p = draw_perturbation(seed, 0.27);
+            let o = evaluate(&sc, &opts, &r, p);
+            let cal = o.calibrated / o.nominal_calibrated - 1.0;
+            eprintln!(
+                "{surface} {seed}: uncalibrated {:+.2} %, calibrated vs calibrated correct file {:+.2} % (sigma {:.2} %)",
+                100.0 * o.change_uncalibrated(),
+                100.0 * cal,
+                100.0 * o.calibrated_sigma / o.nominal
+            );
+            ss_uncal += o.change_uncalibrated().powi(2);
+            ss_cal += cal.powi(2);
+            n += 1;
+            if (o.calibrated - o.nominal_calibrated).abs() < 2.0 * o.calibrated_sigma {
+                within += 1;
+            }
+        }
     }
-    // Together the three calibrated files are markedly closer (fails when
-    // calibration is not applied: then the two sums are equal).
-    assert!(
-        sum_cal < 0.7 * sum_uncal,
-        "calibrated {:.2} % vs uncalibrated {:.2} % summed over the surfaces",
-        100.0 * sum_cal,
-        100.0 * sum_uncal
+    let (rms_uncal, rms_cal) = ((ss_uncal / n as f64).sqrt(), (ss_cal / n as f64).sqrt());
+    eprintln!(
+        "rms change: uncalibrated {:.2} %, calibrated {:.2} %; within 2 sigma {within} of {n}",
+        100.0 * rms_uncal,
+        100.0 * rms_cal
     );
+    assert!(
+        rms_cal < 0.8 * rms_uncal,
+        "calibrated rms {:.2} % vs uncalibrated {:.2} %",
+        100.0 * rms_cal,
+        100.0 * rms_uncal
+    );
+    assert!(within >= 20, "{within} of {n} within two sigmas");
 }

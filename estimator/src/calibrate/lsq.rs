@@ -30,8 +30,54 @@ use super::segments::{Segment, SegmentKind};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
+/// The factors applied to the ground roll ([`FactorKind::ALL`]).
 pub const NF: usize = FactorKind::ALL.len();
+/// The approach configuration's own factors (flap, approach alpha, out of
+/// ground effect), fitted on the airborne rows only and reported; not
+/// applied to the ground roll (docs/estimator.md, "Self-calibration").
+/// The thrust too: at approach power, where on a stabilised approach only
+/// `drag - thrust` is seen (and the thrust's pitching moment is collinear
+/// with the trim); the ground roll's idle thrust is the free roll's.
+pub const AIRBORNE_KINDS: [FactorKind; 4] = [
+    FactorKind::LiftScale,
+    FactorKind::DragScale,
+    FactorKind::ThrustScale,
+    FactorKind::PitchTrim,
+];
+/// Report names of [`AIRBORNE_KINDS`].
+pub const AIRBORNE_NAMES: [&str; 4] = [
+    "airborne_lift_scale",
+    "airborne_drag_scale",
+    "airborne_thrust_scale",
+    "airborne_pitch_trim_cm",
+];
+/// All parameters of the fit: the [`NF`] ground-roll factors, then the
+/// airborne configuration's.
+pub const NP: usize = NF + AIRBORNE_KINDS.len();
 const NG: usize = super::GROUPS.len();
+
+/// The factor kind of parameter `j` (its identity, step and bounds).
+pub fn param_kind(j: usize) -> FactorKind {
+    if j < NF {
+        FactorKind::ALL[j]
+    } else {
+        AIRBORNE_KINDS[j - NF]
+    }
+}
+
+/// The report name of parameter `j`.
+pub fn param_name(j: usize) -> &'static str {
+    if j < NF {
+        FactorKind::ALL[j].name()
+    } else {
+        AIRBORNE_NAMES[j - NF]
+    }
+}
+
+/// Parameter index of an airborne-configuration factor.
+pub fn airborne_index(k: FactorKind) -> Option<usize> {
+    AIRBORNE_KINDS.iter().position(|a| *a == k).map(|p| NF + p)
+}
 
 /// Reason given for a factor whose term never appears.
 pub const ZERO_TERM: &str =
@@ -82,7 +128,8 @@ pub struct Row {
     pub kind: SegmentKind,
     pub frame: usize,
     pub r0: f64,
-    pub a: [f64; NF],
+    /// Per parameter ([`NP`]: the ground-roll factors, then the airborne ones).
+    pub a: [f64; NP],
     pub rr_sens: f64,
 }
 
@@ -132,12 +179,16 @@ impl FactorResult {
 }
 
 pub struct Fit {
+    /// Every parameter ([`NP`]), ground-roll factors first.
     pub factors: Vec<FactorResult>,
+    /// The ground-roll factors' values.
     pub set: FactorSet,
-    /// Full posterior covariance of the factors ([`FactorKind::ALL`] order),
+    /// The airborne configuration's values (lift, drag, trim; the rest as in `set`).
+    pub airborne_set: FactorSet,
+    /// Full posterior covariance of all parameters ([`NP`]),
     /// fixed ones (prior kept, at a bound) with their prior variance and its
     /// effect on the free ones.
-    pub covariance: [[f64; NF]; NF],
+    pub covariance: [[f64; NP]; NP],
     /// Condition number of the column-scaled data-only normal matrix of the
     /// identified factors (1 is perfectly separated).
     pub condition_number: f64,
@@ -155,35 +206,41 @@ enum State {
 struct Solved {
     active: Vec<usize>,
     delta: Vec<f64>,
-    /// Posterior sigma of each free factor from data and prior alone (no
-    /// propagated nuisance: rolling resistance, fixed factors), the measure
-    /// of how much this flight narrowed the prior.
+    /// The rolling-resistance nuisance's estimate (in its sigmas).
+    rr_delta: f64,
+    /// Posterior sigma of each free factor from data and prior alone, with
+    /// the rolling-resistance nuisance estimated alongside (not the fixed
+    /// factors' propagated prior): the measure of how much this flight
+    /// narrowed the prior.
     own_sigma: Vec<f64>,
-    /// Posterior covariance over all NF factors.
+    /// Posterior covariance over all NP factors.
     cov: DMatrix<f64>,
 }
 
-/// Data-only normal matrix over all factors, right-hand side, and the
-/// rolling-resistance sensitivity.
-fn normal(rows: &[Row], r0s: &[f64], w: &[f64; NG]) -> (DMatrix<f64>, DVector<f64>, DVector<f64>) {
-    let mut nm = DMatrix::<f64>::zeros(NF, NF);
-    let mut b = DVector::<f64>::zeros(NF);
-    let mut brr = DVector::<f64>::zeros(NF);
+/// Index of the rolling-resistance nuisance in the extended normal matrix.
+const RR: usize = NP;
+
+/// Data-only normal matrix over all factors and the rolling-resistance
+/// nuisance (index [`RR`], its column `rr_sens`: per sigma of the file's
+/// rolling resistance), and the right-hand side.
+fn normal(rows: &[Row], r0s: &[f64], w: &[f64; NG]) -> (DMatrix<f64>, DVector<f64>) {
+    let mut nm = DMatrix::<f64>::zeros(NP + 1, NP + 1);
+    let mut b = DVector::<f64>::zeros(NP + 1);
     for (row, r0) in rows.iter().zip(r0s) {
         let wg = w[row.group];
-        for i in 0..NF {
-            let ai = row.a[i];
+        let col = |i: usize| if i == RR { row.rr_sens } else { row.a[i] };
+        for i in 0..=NP {
+            let ai = col(i);
             if ai == 0.0 {
                 continue;
             }
             b[i] -= wg * ai * r0;
-            brr[i] += wg * ai * row.rr_sens;
-            for j in 0..NF {
-                nm[(i, j)] += wg * ai * row.a[j];
+            for j in 0..=NP {
+                nm[(i, j)] += wg * ai * col(j);
             }
         }
     }
-    (nm, b, brr)
+    (nm, b)
 }
 
 /// Condition number of the column-scaled matrix over `idx`.
@@ -208,13 +265,16 @@ fn condition(nm: &DMatrix<f64>, idx: &[usize]) -> f64 {
 
 /// MAP solve over the free factors with Gaussian priors `prior` (one sigma
 /// each, about the a priori value); fixed offsets are already in `r0s`.
-/// The fixed factors' prior variance is propagated into the free ones
-/// through the cross terms, like the rolling resistance's.
-fn solve(rows: &[Row], r0s: &[f64], w: &[f64; NG], active: &[usize], prior: &[f64; NF]) -> Solved {
-    let (nm, b, brr) = normal(rows, r0s, w);
+/// The free roll's reference, the file's rolling resistance, is uncertain:
+/// its error is a nuisance parameter (prior one sigma) estimated with the
+/// factors, so a free-roll residual the rolling resistance explains as well
+/// as the drag is not all taken for drag. The fixed factors' prior variance
+/// is propagated into the free ones through the cross terms.
+fn solve(rows: &[Row], r0s: &[f64], w: &[f64; NG], active: &[usize], prior: &[f64; NP]) -> Solved {
+    let (nm, b) = normal(rows, r0s, w);
     let n = active.len();
-    let fixed: Vec<usize> = (0..NF).filter(|j| !active.contains(j)).collect();
-    let mut cov = DMatrix::<f64>::zeros(NF, NF);
+    let fixed: Vec<usize> = (0..NP).filter(|j| !active.contains(j)).collect();
+    let mut cov = DMatrix::<f64>::zeros(NP, NP);
     for &x in &fixed {
         cov[(x, x)] = prior[x] * prior[x];
     }
@@ -222,14 +282,19 @@ fn solve(rows: &[Row], r0s: &[f64], w: &[f64; NG], active: &[usize], prior: &[f6
         return Solved {
             active: vec![],
             delta: vec![],
+            rr_delta: 0.0,
             own_sigma: vec![],
             cov,
         };
     }
-    let a = DMatrix::<f64>::from_fn(n, n, |p, q| {
-        nm[(active[p], active[q])]
+    // The free factors and the nuisance (prior one sigma: its unit).
+    let ext: Vec<usize> = active.iter().copied().chain([RR]).collect();
+    let pe = |i: usize| if i == RR { 1.0 } else { prior[i] };
+    let ne = ext.len();
+    let a = DMatrix::<f64>::from_fn(ne, ne, |p, q| {
+        nm[(ext[p], ext[q])]
             + if p == q {
-                1.0 / (prior[active[p]] * prior[active[p]])
+                1.0 / (pe(ext[p]) * pe(ext[p]))
             } else {
                 0.0
             }
@@ -239,19 +304,17 @@ fn solve(rows: &[Row], r0s: &[f64], w: &[f64; NG], active: &[usize], prior: &[f6
     let inv = a
         .cholesky()
         .map(|c| c.inverse())
-        .unwrap_or_else(|| DMatrix::zeros(n, n));
-    let bf = DVector::<f64>::from_fn(n, |p, _| b[active[p]]);
-    let brf = DVector::<f64>::from_fn(n, |p, _| brr[active[p]]);
+        .unwrap_or_else(|| DMatrix::zeros(ne, ne));
+    let bf = DVector::<f64>::from_fn(ne, |p, _| b[ext[p]]);
     let delta = &inv * bf;
-    let drr = &inv * brf;
     // G = A^-1 N_fx: d delta_f / d theta_x = -G.
-    let nfx = DMatrix::<f64>::from_fn(n, fixed.len(), |p, q| nm[(active[p], fixed[q])]);
+    let nfx = DMatrix::<f64>::from_fn(ne, fixed.len(), |p, q| nm[(ext[p], fixed[q])]);
     let g = &inv * nfx;
     let px = DMatrix::<f64>::from_diagonal(&DVector::from_iterator(
         fixed.len(),
         fixed.iter().map(|&x| prior[x] * prior[x]),
     ));
-    let cff = &inv + &g * &px * g.transpose() + &drr * drr.transpose();
+    let cff = &inv + &g * &px * g.transpose();
     let cfx = -(&g * &px);
     for p in 0..n {
         for q in 0..n {
@@ -264,7 +327,8 @@ fn solve(rows: &[Row], r0s: &[f64], w: &[f64; NG], active: &[usize], prior: &[f6
     }
     Solved {
         active: active.to_vec(),
-        delta: delta.iter().copied().collect(),
+        delta: delta.iter().take(n).copied().collect(),
+        rr_delta: delta[n],
         own_sigma: (0..n).map(|p| inv[(p, p)].max(0.0).sqrt()).collect(),
         cov,
     }
@@ -290,7 +354,7 @@ fn not_identified_reason(nm: &DMatrix<f64>, active: &[usize], j: usize, prior: f
     match partner {
         Some((i, r)) => format!(
             "{head}: cannot be told from {} (column correlation {r:.3}; condition number {:.0} of the factors still free)",
-            FactorKind::ALL[i].name(),
+            param_name(i),
             condition(nm, active)
         ),
         None => format!("{head}: the data alone determine it to {own:.3e}"),
@@ -298,11 +362,18 @@ fn not_identified_reason(nm: &DMatrix<f64>, active: &[usize], j: usize, prior: f
 }
 
 /// Per-group RMS residual and correlation inflation at the given factors.
-fn group_stats(rows: &[Row], r0s: &[f64], active: &[usize], delta: &[f64]) -> ([f64; NG], [f64; NG]) {
+fn group_stats(rows: &[Row], r0s: &[f64], s: &Solved) -> ([f64; NG], [f64; NG]) {
     let res: Vec<f64> = rows
         .iter()
         .zip(r0s)
-        .map(|(row, r0)| r0 + active.iter().zip(delta).map(|(&i, d)| row.a[i] * d).sum::<f64>())
+        .map(|(row, r0)| {
+            r0 + row.rr_sens * s.rr_delta
+                + s.active
+                    .iter()
+                    .zip(&s.delta)
+                    .map(|(&i, d)| row.a[i] * d)
+                    .sum::<f64>()
+        })
         .collect();
     let mut rms = [f64::NAN; NG];
     let mut infl = [1.0; NG];
@@ -336,6 +407,9 @@ fn group_stats(rows: &[Row], r0s: &[f64], active: &[usize], delta: &[f64]) -> ([
 /// pull, so one re-weighting is not enough when the data are precise).
 const PASSES: usize = 4;
 
+/// Widening of the priors in the fit the residual scatter is taken about.
+const WIDE_PRIOR: f64 = 10.0;
+
 /// The prior-weighted (MAP) least squares. `prior_sigma`: one sigma per
 /// factor from the aircraft file's declared uncertainty (positive, finite).
 pub fn fit(
@@ -344,9 +418,9 @@ pub fn fit(
     weight_n: f64,
     chord_m: f64,
     limits: &CalibrationLimits,
-    prior_sigma: &[f64; NF],
+    prior_sigma: &[f64; NP],
 ) -> Fit {
-    let mut state: Vec<State> = (0..NF).map(|_| State::Free).collect();
+    let mut state: Vec<State> = (0..NP).map(|_| State::Free).collect();
     for (j, st) in state.iter_mut().enumerate() {
         if rows.iter().all(|r| r.a[j].abs() < 1e-9 * weight_n) {
             *st = State::Prior(if rows.is_empty() {
@@ -361,6 +435,7 @@ pub fn fit(
     // times a chord for the moment), then the residuals' own.
     let mut sg = [0.01 * weight_n; NG];
     sg[2] *= chord_m;
+    let sg0 = sg;
     let mut infl = [1.0; NG];
     let mut last: Option<Solved> = None;
     let mut notes = Vec::new();
@@ -377,13 +452,13 @@ pub fn fit(
             let mut r0s: Vec<f64> = rows.iter().map(|r| r.r0).collect();
             for (j, st) in state.iter().enumerate() {
                 if let State::Bound(v, _) = st {
-                    let k = FactorKind::ALL[j];
+                    let k = param_kind(j);
                     for (r0, row) in r0s.iter_mut().zip(rows) {
                         *r0 += row.a[j] * (v - k.identity());
                     }
                 }
             }
-            let active: Vec<usize> = (0..NF).filter(|&j| matches!(state[j], State::Free)).collect();
+            let active: Vec<usize> = (0..NP).filter(|&j| matches!(state[j], State::Free)).collect();
             let s = solve(rows, &r0s, &w, &active, prior_sigma);
             // Prior kept: the factor whose posterior is least narrowed, one
             // at a time (keeping one changes the others' posteriors).
@@ -393,7 +468,7 @@ pub fn fit(
             if let Some((p, ratio)) = worst {
                 if ratio > limits.max_posterior_prior_ratio {
                     let j = s.active[p];
-                    let (nm, _, _) = normal(rows, &r0s, &w);
+                    let (nm, _) = normal(rows, &r0s, &w);
                     state[j] = State::Prior(not_identified_reason(&nm, &s.active, j, prior_sigma[j], ratio));
                     continue;
                 }
@@ -402,11 +477,18 @@ pub fn fit(
             // unbounded solution: a factor fixed at a bound leaves its model
             // error in the residuals, which would drown the rest.
             if pass_stats.is_none() {
-                pass_stats = Some(group_stats(rows, &r0s, &s.active, &s.delta));
+                // The scatter is the data's, not the prior's: taken about
+                // a fit whose priors are ten times wider, so an error the
+                // model can explain (a drag error on a short free roll)
+                // is not counted as noise, which would lower the group's
+                // weight and keep the error unexplained.
+                let wide: [f64; NP] = std::array::from_fn(|j| WIDE_PRIOR * prior_sigma[j]);
+                let sw = solve(rows, &r0s, &w, &s.active, &wide);
+                pass_stats = Some(group_stats(rows, &r0s, &sw));
             }
             let out = (0..s.active.len())
                 .filter_map(|p| {
-                    let k = FactorKind::ALL[s.active[p]];
+                    let k = param_kind(s.active[p]);
                     let v = k.identity() + s.delta[p];
                     let [lo, hi] = limits.bounds(k);
                     let excess = (lo - v).max(v - hi);
@@ -418,14 +500,15 @@ pub fn fit(
                     State::Bound(b, format!("fitted {v:.4} outside the bounds: fixed at {b}"));
                 continue;
             }
-            rms = group_stats(rows, &r0s, &s.active, &s.delta).0;
+            rms = group_stats(rows, &r0s, &s).0;
             let (r, i) = pass_stats.unwrap_or((rms, infl));
             if pass + 1 < PASSES {
                 for g in 0..NG {
                     if r[g].is_finite() && r[g] > 0.0 {
-                        // Floor: a thousandth of the first guess, so a
-                        // perfect synthetic fit does not divide by zero.
-                        sg[g] = r[g].max(1e-3 * sg[g]);
+                        // Floor: a thousandth of the first guess (not of
+                        // the last pass's, which would shrink each pass),
+                        // so a perfect synthetic fit does not divide by zero.
+                        sg[g] = r[g].max(1e-3 * sg0[g]);
                     }
                 }
                 infl = i;
@@ -437,6 +520,12 @@ pub fn fit(
     if rows.is_empty() {
         notes.push("no segment where the tyre forces are known: nothing calibrated".into());
     }
+    if let Some(s) = last.as_ref().filter(|_| rows.iter().any(|r| r.rr_sens != 0.0)) {
+        notes.push(format!(
+            "free roll: the rolling resistance, the free roll's reference, estimated with the factors as a nuisance (prior: the file's value, one sigma its declared uncertainty): {:+.2} sigma from the file's",
+            s.rr_delta
+        ));
+    }
     let kinds = [
         SegmentKind::Airborne,
         SegmentKind::FreeRoll,
@@ -444,7 +533,7 @@ pub fn fit(
     ];
     let mut set = FactorSet::default();
     let mut factors = Vec::new();
-    let mut covariance = [[0.0; NF]; NF];
+    let mut covariance = [[0.0; NP]; NP];
     if let Some(s) = &last {
         for (i, row) in covariance.iter_mut().enumerate() {
             for (j, c) in row.iter_mut().enumerate() {
@@ -456,7 +545,8 @@ pub fn fit(
             row[j] = prior_sigma[j] * prior_sigma[j];
         }
     }
-    for (j, k) in FactorKind::ALL.iter().enumerate() {
+    for j in 0..NP {
+        let k = &param_kind(j);
         // Information share per segment kind, for the attribution.
         let info: Vec<f64> = kinds
             .iter()
@@ -487,7 +577,7 @@ pub fn fit(
         });
         let mut r = FactorResult {
             kind: *k,
-            name: k.name(),
+            name: param_name(j),
             value: k.identity(),
             sigma: Some(prior_sigma[j]),
             a_priori: k.identity(),
@@ -505,14 +595,14 @@ pub fn fit(
                 r.status = FactorStatus::Identified;
                 // A strong posterior correlation: only a combination is
                 // determined (the covariance carries it into mu).
-                let partner = (0..NF)
+                let partner = (0..NP)
                     .filter(|&i| i != j && covariance[i][i] > 0.0 && covariance[j][j] > 0.0)
                     .map(|i| (i, covariance[i][j] / (covariance[i][i] * covariance[j][j]).sqrt()))
                     .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
                 if let Some((i, c)) = partner.filter(|p| p.1.abs() > 0.9) {
                     r.reason = Some(format!(
                         "partly identified: posterior correlation {c:.2} with {}, only their combination is determined",
-                        FactorKind::ALL[i].name()
+                        param_name(i)
                     ));
                 }
             }
@@ -524,8 +614,16 @@ pub fn fit(
             (State::Prior(why), _) => r.keep_prior(why.clone()),
             (State::Free, None) => r.keep_prior("no solution".into()),
         }
-        set.set(*k, r.value);
+        if j < NF {
+            set.set(*k, r.value);
+        }
         factors.push(r);
+    }
+    // The airborne configuration: its own lift, drag and trim, the shared
+    // factors (thrust, biases) as fitted.
+    let mut airborne_set = set;
+    for (p, k) in AIRBORNE_KINDS.iter().enumerate() {
+        airborne_set.set(*k, factors[NF + p].value);
     }
     let identified: Vec<usize> = last.as_ref().map_or(vec![], |s| s.active.clone());
     let condition_number = if rows.is_empty() {
@@ -537,6 +635,7 @@ pub fn fit(
     Fit {
         factors,
         set,
+        airborne_set,
         covariance,
         condition_number,
         group_rms: rms,
@@ -548,10 +647,10 @@ pub fn fit(
 mod tests {
     use super::*;
 
-    fn row(group: usize, frame: usize, a: [f64; NF], truth: &[f64; NF], noise: f64) -> Row {
+    fn row(group: usize, frame: usize, a: [f64; NP], truth: &[f64; NP], noise: f64) -> Row {
         // r(theta) = r0 + a . (theta - theta0) vanishes at `truth`.
-        let r0 = -(0..NF)
-            .map(|j| a[j] * (truth[j] - FactorKind::ALL[j].identity()))
+        let r0 = -(0..NP)
+            .map(|j| a[j] * (truth[j] - param_kind(j).identity()))
             .sum::<f64>()
             + noise;
         Row {
@@ -564,8 +663,8 @@ mod tests {
         }
     }
 
-    fn truth() -> [f64; NF] {
-        let mut t: [f64; NF] = std::array::from_fn(|j| FactorKind::ALL[j].identity());
+    fn truth() -> [f64; NP] {
+        let mut t: [f64; NP] = std::array::from_fn(|j| param_kind(j).identity());
         t[0] = 1.1; // lift
         t[1] = 0.9; // drag
         t
@@ -577,7 +676,7 @@ mod tests {
         let mut rows = Vec::new();
         for k in 0..400 {
             let x = k as f64 / 400.0;
-            let mut a = [0.0; NF];
+            let mut a = [0.0; NP];
             a[0] = 1000.0 * (1.0 + x);
             a[1] = 800.0 * (1.0 + 3.0 * x * x);
             // Deterministic, zero-mean "noise" of 20 N.
@@ -600,14 +699,16 @@ mod tests {
         assert_eq!(f.factors[3].reason.as_deref(), Some(ZERO_TERM));
     }
 
-    const PRIOR: [f64; NF] = [0.05, 0.05, 0.05, 0.02, 0.02, 0.02, 0.02, 0.02];
+    const PRIOR: [f64; NP] = [
+        0.05, 0.05, 0.05, 0.02, 0.02, 0.02, 0.02, 0.02, 0.05, 0.05, 0.02, 0.02,
+    ];
 
     #[test]
     fn collinear_factors_share_the_prior_and_bounds_are_reported() {
         let t = truth();
         let mut rows = Vec::new();
         for k in 0..400 {
-            let mut a = [0.0; NF];
+            let mut a = [0.0; NP];
             a[1] = 800.0 + (k % 7) as f64;
             a[3] = -(800.0 + (k % 7) as f64) * 0.999; // thrust: nearly opposite to drag
             rows.push(row(0, k, a, &t, 0.0));
@@ -632,7 +733,7 @@ mod tests {
         // A factor the data hardly see keeps its prior, with the reason.
         let rows: Vec<Row> = (0..100)
             .map(|k| {
-                let mut a = [0.0; NF];
+                let mut a = [0.0; NP];
                 a[0] = 1000.0;
                 a[7] = 1e-3 * (1.0 + (k % 3) as f64);
                 row(0, k, a, &t, 20.0 * (k as f64 * 2.39996).sin())
@@ -648,7 +749,7 @@ mod tests {
         t3[1] = 3.0;
         let rows: Vec<Row> = (0..100)
             .map(|k| {
-                let mut a = [0.0; NF];
+                let mut a = [0.0; NP];
                 a[1] = 800.0 + k as f64;
                 row(0, k, a, &t3, 0.0)
             })

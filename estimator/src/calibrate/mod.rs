@@ -59,16 +59,25 @@ pub struct CalibrationConfig {
     /// business jet's zero-lift pitching moment with flap setting and
     /// centre-of-gravity position.
     pub pitch_trim_prior_sigma: f64,
+    /// Fit one lift, drag and pitch trim for the whole recording, i.e.
+    /// apply the approach's scales to the ground roll (default false: the
+    /// factors are per configuration, and the ground roll uses only what
+    /// the free roll and the standing segments identify, plus the
+    /// configuration-independent thrust and accelerometer biases). Kept for
+    /// comparison: on the simulator's approach landings the approach's
+    /// scales moved the braking mu away from the truth.
+    pub airborne_to_ground: bool,
 }
 
 impl Default for CalibrationConfig {
     fn default() -> Self {
         Self {
-            rolling_resistance_sigma_fraction: 0.25,
+            rolling_resistance_sigma_fraction: 0.5,
             limits: CalibrationLimits::default(),
             apply_pitch_trim: true,
             use_airborne: true,
             pitch_trim_prior_sigma: 0.02,
+            airborne_to_ground: false,
         }
     }
 }
@@ -78,12 +87,25 @@ impl Default for CalibrationConfig {
 #[derive(Clone, Debug, Serialize)]
 pub struct Calibration {
     pub segments: Vec<Segment>,
+    /// The factors applied to the ground roll (every frame of the
+    /// calibrated estimate), in [`FactorKind::ALL`] order: the lift, drag
+    /// and spoiler drag of the ground configuration (from the free roll),
+    /// and the configuration-independent thrust scales and accelerometer
+    /// biases (from every segment).
     pub factors: Vec<FactorResult>,
     /// The factors applied: identified (or at a bound) ones at their value,
     /// prior-kept ones at the a priori value.
     pub set: FactorSet,
-    /// Full posterior covariance of the factors, in [`FactorKind::ALL`]
-    /// order (units of the factors: 1, m/s^2, Cm).
+    /// The approach configuration's own lift scale, drag scale and pitch
+    /// trim (flap, approach alpha, out of ground effect), fitted on the
+    /// airborne segments: reported (a file that is off shows here), not
+    /// applied to the ground roll. Kinds [`lsq::AIRBORNE_KINDS`], names
+    /// `airborne_*`. Empty with [`CalibrationConfig::airborne_to_ground`].
+    pub airborne_factors: Vec<FactorResult>,
+    /// [`Calibration::set`] with the airborne lift, drag and trim.
+    pub airborne_set: FactorSet,
+    /// Full posterior covariance of the ground-roll factors, in
+    /// [`FactorKind::ALL`] order (units of the factors: 1, m/s^2, Cm).
     pub covariance: Vec<Vec<f64>>,
     /// Condition number of the column-scaled data-only normal matrix of the
     /// factors finally identified (1 is perfectly separated).
@@ -139,6 +161,14 @@ pub(crate) const GROUPS: [&str; 6] = [
     "standing specific force along the heading x mass (N)",
     "standing specific force z plus g x mass (N)",
 ];
+
+/// Position of `k` in [`FactorKind::ALL`].
+fn index(k: FactorKind) -> usize {
+    FactorKind::ALL
+        .iter()
+        .position(|x| *x == k)
+        .expect("every kind is in ALL")
+}
 
 /// The per-frame quantities the residuals are made of, from one estimate run.
 fn air_quantities(e: &Estimate) -> [f64; 3] {
@@ -207,9 +237,20 @@ pub fn calibrate(
                     SegmentKind::Airborne => {
                         let q0 = air_quantities(&prior[f]);
                         for (c, q) in q0.iter().enumerate() {
-                            let mut a = [0.0; lsq::NF];
+                            let mut a = [0.0; lsq::NP];
                             for (j, k) in FactorKind::ALL.iter().enumerate() {
                                 a[j] = (air_quantities(&runs[j][f])[c] - q) / k.step();
+                            }
+                            if !cal.airborne_to_ground {
+                                // The approach configuration's own lift,
+                                // drag and trim; the spoiler increment is
+                                // the ground configuration's.
+                                for k in lsq::AIRBORNE_KINDS {
+                                    let g = index(k);
+                                    let p = lsq::airborne_index(k).expect("an airborne kind");
+                                    (a[p], a[g]) = (a[g], 0.0);
+                                }
+                                a[index(FactorKind::GroundDragScale)] = 0.0;
                             }
                             rows.push(lsq::Row {
                                 group: c,
@@ -223,7 +264,7 @@ pub fn calibrate(
                     }
                     SegmentKind::FreeRoll => {
                         let (q0, resist) = free_quantity(aircraft, s, &prior[f]);
-                        let mut a = [0.0; lsq::NF];
+                        let mut a = [0.0; lsq::NP];
                         for (j, k) in FactorKind::ALL.iter().enumerate() {
                             a[j] = (free_quantity(aircraft, s, &runs[j][f]).0 - q0) / k.step();
                         }
@@ -247,18 +288,12 @@ pub fn calibrate(
                         let f_ned = c_nb * s.specific_force_body_mps2;
                         let ex = c_nb * Vec3::<Body>::new(1.0, 0.0, 0.0);
                         let ez = c_nb * Vec3::<Body>::new(0.0, 0.0, 1.0);
-                        let ix = FactorKind::ALL
-                            .iter()
-                            .position(|k| *k == FactorKind::AccelBiasX)
-                            .unwrap();
-                        let iz = FactorKind::ALL
-                            .iter()
-                            .position(|k| *k == FactorKind::AccelBiasZ)
-                            .unwrap();
-                        let mut ax = [0.0; lsq::NF];
+                        let ix = index(FactorKind::AccelBiasX);
+                        let iz = index(FactorKind::AccelBiasZ);
+                        let mut ax = [0.0; lsq::NP];
                         ax[ix] = -m * along(ex);
                         ax[iz] = -m * along(ez);
-                        let mut az = [0.0; lsq::NF];
+                        let mut az = [0.0; lsq::NP];
                         az[ix] = -m * ex.z();
                         az[iz] = -m * ez.z();
                         for (group, r0, a) in [
@@ -289,8 +324,15 @@ pub fn calibrate(
         &cal.limits,
         &prior_sigma,
     );
+    let has_air = segments.iter().any(|s| s.kind == SegmentKind::Airborne);
+    let mut airborne_factors = fit.factors.split_off(lsq::NF);
+    let mut airborne_set = fit.airborne_set;
+    if cal.airborne_to_ground {
+        airborne_factors.clear();
+        airborne_set = fit.set;
+    }
     if config.use_external_aero {
-        for f in fit.factors.iter_mut() {
+        for f in fit.factors.iter_mut().chain(airborne_factors.iter_mut()) {
             if matches!(
                 f.kind,
                 FactorKind::LiftScale
@@ -303,6 +345,37 @@ pub fn calibrate(
                     "external aerodynamics configured: the built-in model's factors do not apply".into(),
                 );
                 fit.set.set(f.kind, f.kind.identity());
+                airborne_set.set(f.kind, f.kind.identity());
+            }
+        }
+    }
+    for f in airborne_factors.iter_mut() {
+        if !has_air && f.status == FactorStatus::PriorKept {
+            f.reason = Some("no airborne segment used: the approach configuration is not calibrated".into());
+        }
+    }
+    if !cal.airborne_to_ground {
+        // The ground configuration's lift and pitching moment: the free
+        // roll's longitudinal balance does not see them (the lift only
+        // through the rolling resistance of the load it takes off), and the
+        // approach's do not hold on the ground.
+        for f in fit.factors.iter_mut() {
+            if matches!(f.kind, FactorKind::LiftScale | FactorKind::PitchTrim)
+                && f.status == FactorStatus::PriorKept
+            {
+                let air = lsq::airborne_index(f.kind).and_then(|p| airborne_factors.get(p - lsq::NF));
+                let told = match air {
+                    Some(a) if a.status != FactorStatus::PriorKept => format!(
+                        "; the approach's {} {:.4} +- {:.4} holds in the approach configuration only (flap, approach alpha, out of ground effect) and is not applied",
+                        a.name,
+                        a.value,
+                        a.sigma.unwrap_or(f64::NAN)
+                    ),
+                    _ => String::new(),
+                };
+                f.reason = Some(format!(
+                    "ground configuration (spoilers, ground effect, alpha near zero): not identified by the free roll, whose longitudinal balance does not determine it: the aircraft file's value is kept with its prior sigma{told}"
+                ));
             }
         }
     }
@@ -310,12 +383,28 @@ pub fn calibrate(
         fit.set.pitch_trim_cm = 0.0;
         notes.push("pitch trim identified but not applied (apply_pitch_trim = false)".into());
     }
-    let lift = fit.factors.iter().find(|f| f.kind == FactorKind::LiftScale);
-    if lift.is_some_and(|f| f.status == FactorStatus::Identified) {
+    let identified = |k: FactorKind| {
+        fit.factors
+            .iter()
+            .find(|f| f.kind == k)
+            .is_some_and(|f| f.status == FactorStatus::Identified)
+    };
+    if identified(FactorKind::LiftScale) {
         notes.push(
             "mass is not a factor: the lift, drag and thrust scales are fitted with the recorded mass, so a mass error is absorbed and cancels in mu (docs/estimator.md)"
                 .into(),
         );
+    }
+    if !cal.airborne_to_ground && segments.iter().any(|s| s.kind == SegmentKind::FreeRoll) {
+        let corr = fit.covariance[index(FactorKind::DragScale)][index(FactorKind::ThrustScale)]
+            / (fit.covariance[index(FactorKind::DragScale)][index(FactorKind::DragScale)]
+                * fit.covariance[index(FactorKind::ThrustScale)][index(FactorKind::ThrustScale)])
+            .sqrt();
+        if identified(FactorKind::DragScale) && corr.abs() > 0.5 {
+            notes.push(format!(
+                "ground roll: drag_scale and thrust_scale are correlated {corr:.2} after the fit: at idle thrust the free roll determines their combination (drag less idle thrust) better than either, and that combination is what the braking estimate needs; the covariance carries it into mu_sigma"
+            ));
+        }
     }
     notes.extend(fit.notes);
     Ok((
@@ -323,7 +412,12 @@ pub fn calibrate(
             segments,
             factors: fit.factors,
             set: fit.set,
-            covariance: fit.covariance.iter().map(|r| r.to_vec()).collect(),
+            airborne_factors,
+            airborne_set,
+            covariance: fit.covariance[..lsq::NF]
+                .iter()
+                .map(|r| r[..lsq::NF].to_vec())
+                .collect(),
             condition_number: fit.condition_number,
             residual_rms: GROUPS
                 .iter()
@@ -341,9 +435,10 @@ pub fn calibrate(
 /// uncertainty (the spoiler drag increment as uncertain as the drag; both
 /// thrust directions as the recorded thrust), floored at 1e-9 so a file
 /// that declares an exact value fixes the factor instead of dividing by zero.
-fn prior_sigmas(ac: &Aircraft, cal: &CalibrationConfig) -> [f64; lsq::NF] {
+fn prior_sigmas(ac: &Aircraft, cal: &CalibrationConfig) -> [f64; lsq::NP] {
     let u = &ac.uncertainty;
-    FactorKind::ALL.map(|k| {
+    std::array::from_fn(|j| {
+        let k = lsq::param_kind(j);
         let s = match k {
             FactorKind::LiftScale => u.lift_fraction(),
             FactorKind::DragScale | FactorKind::GroundDragScale => u.drag_fraction(),
