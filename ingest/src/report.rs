@@ -17,7 +17,8 @@ use serde::Serialize;
 use std::path::Path;
 
 pub const SCHEMA: &str = "runway-friction-report";
-/// 2: adds `calibration` (self-calibration of the aircraft model, issue 9).
+/// 2: adds `calibration` (self-calibration of the aircraft model, issue 9;
+/// its `airborne_factors` and each factor's `applied_to` are additive).
 pub const SCHEMA_VERSION: u32 = 2;
 
 /// Default touchdown point of a landing from the threshold: the standard
@@ -31,7 +32,7 @@ pub const MEASURED_SHARE: f64 = 0.5;
 pub const LOW_SPEED_BAND_MPS: (f64, f64) = (2.57, 15.43);
 
 /// Caller's settings over the mapping's.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct EstimateOptions {
     pub frame_rate_hz: Option<f64>,
     pub runway_length_m: Option<f64>,
@@ -40,11 +41,27 @@ pub struct EstimateOptions {
     /// Odd filter length; default spans about one second.
     pub filter_window: Option<usize>,
     /// Self-calibrate the aircraft model on the recording's own airborne,
-    /// free-roll and standing segments (`runway-mu estimate --calibrate`).
-    /// Off by default: on simulated approach landings with the correct
-    /// aircraft file it doubles the braking-mu error (-2 % to -4 %; the
-    /// `calibration_truth` example, docs/estimator.md "Self-calibration").
+    /// free-roll and standing segments (default true; `runway-mu estimate
+    /// --no-calibrate` turns it off). Where no factor is identified (no
+    /// segment, or none that narrows the file's declared uncertainty) the
+    /// a priori estimate is reported, and the report says so. The factors
+    /// are per configuration: the ground roll uses the free roll's and the
+    /// standing segments', the approach's are reported, not applied
+    /// (docs/estimator.md, "Self-calibration").
     pub calibrate: bool,
+}
+
+impl Default for EstimateOptions {
+    fn default() -> Self {
+        Self {
+            frame_rate_hz: None,
+            runway_length_m: None,
+            runway_heading_true_deg: None,
+            touchdown_distance_m: None,
+            filter_window: None,
+            calibrate: true,
+        }
+    }
 }
 
 /// One calibration factor in the report.
@@ -66,6 +83,9 @@ pub struct FactorReport {
     pub reason: Option<String>,
     pub segments: Vec<&'static str>,
     pub frames: usize,
+    /// Where the value is used: "ground roll" (every frame of the
+    /// calibrated estimate) or "approach (reported, not applied)".
+    pub applied_to: &'static str,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -82,7 +102,15 @@ pub struct CalibrationReport {
     /// Whether the estimate in this report used the calibrated model.
     pub applied: bool,
     pub segments: Vec<SegmentReport>,
+    /// The factors applied to the ground roll: the ground configuration's
+    /// lift, drag and spoiler drag (from the free roll), the thrust scales
+    /// and accelerometer biases (configuration-independent, from every
+    /// segment).
     pub factors: Vec<FactorReport>,
+    /// The approach configuration's own lift, drag, thrust and trim
+    /// (airborne segments): reported (a file that is off shows here), not
+    /// applied to the ground roll.
+    pub airborne_factors: Vec<FactorReport>,
     pub condition_number: Option<f64>,
     pub residual_rms: Vec<(String, f64)>,
     pub limits: estimator::calibrate::CalibrationLimits,
@@ -91,6 +119,25 @@ pub struct CalibrationReport {
     /// the calibrated `mu_sigma` carries in place of the aircraft file's
     /// lift, drag, thrust and bias fractions.
     pub covariance: Vec<Vec<f64>>,
+}
+
+const GROUND_ROLL: &str = "ground roll";
+const APPROACH: &str = "approach (reported, not applied)";
+
+fn factor_report(f: &estimator::calibrate::FactorResult, applied_to: &'static str) -> FactorReport {
+    FactorReport {
+        name: f.name,
+        status: f.status,
+        value: f.value,
+        sigma: f.sigma,
+        a_priori: f.a_priori,
+        prior_sigma: f.prior_sigma,
+        bounds: f.bounds,
+        reason: f.reason.clone(),
+        segments: f.segments.iter().map(|s| s.name()).collect(),
+        frames: f.frames,
+        applied_to,
+    }
 }
 
 fn calibration_report(c: &estimator::calibrate::Calibration, applied: bool) -> CalibrationReport {
@@ -106,21 +153,11 @@ fn calibration_report(c: &estimator::calibrate::Calibration, applied: bool) -> C
                 frames: s.frames(),
             })
             .collect(),
-        factors: c
-            .factors
+        factors: c.factors.iter().map(|f| factor_report(f, GROUND_ROLL)).collect(),
+        airborne_factors: c
+            .airborne_factors
             .iter()
-            .map(|f| FactorReport {
-                name: f.name,
-                status: f.status,
-                value: f.value,
-                sigma: f.sigma,
-                a_priori: f.a_priori,
-                prior_sigma: f.prior_sigma,
-                bounds: f.bounds,
-                reason: f.reason.clone(),
-                segments: f.segments.iter().map(|s| s.name()).collect(),
-                frames: f.frames,
-            })
+            .map(|f| factor_report(f, APPROACH))
             .collect(),
         condition_number: c.condition_number.is_finite().then_some(c.condition_number),
         residual_rms: c.residual_rms.clone(),
@@ -771,28 +808,23 @@ pub fn text_summary(r: &Report) -> String {
                     segs.join(", ")
                 }
             );
-            for f in &c.factors {
-                let line = match (f.status, f.sigma) {
-                    (estimator::calibrate::FactorStatus::Identified, Some(sg)) => format!(
-                        "{:.4} +- {:.4}  from {} ({} frames)",
-                        f.value,
-                        sg,
-                        f.segments.join(" + "),
-                        f.frames
-                    ),
-                    (estimator::calibrate::FactorStatus::AtBound, _) => {
-                        format!("{:.4} AT BOUND: {}", f.value, f.reason.as_deref().unwrap_or(""))
-                    }
-                    (_, sg) => format!(
-                        "{:.4} +- {:.4}  {}",
-                        f.value,
-                        sg.unwrap_or(f64::NAN),
-                        f.reason
-                            .as_deref()
-                            .unwrap_or("not identified by this flight: prior kept")
-                    ),
-                };
-                let _ = writeln!(s, "   {:<22} {line}", f.name);
+            for (head, list) in [
+                (
+                    "applied to the ground roll (free roll and braking, every frame of the estimate):",
+                    &c.factors,
+                ),
+                (
+                    "approach configuration (airborne segments; reported, not applied to the ground roll):",
+                    &c.airborne_factors,
+                ),
+            ] {
+                if list.is_empty() {
+                    continue;
+                }
+                let _ = writeln!(s, "  {head}");
+                for f in list {
+                    let _ = writeln!(s, "   {:<24} {}", f.name, factor_line(f));
+                }
             }
             for n in &c.notes {
                 let _ = writeln!(s, "   note: {n}");
@@ -800,6 +832,30 @@ pub fn text_summary(r: &Report) -> String {
         }
     }
     s
+}
+
+fn factor_line(f: &FactorReport) -> String {
+    match (f.status, f.sigma) {
+        (estimator::calibrate::FactorStatus::Identified, Some(sg)) => format!(
+            "{:.4} +- {:.4}  from {} ({} frames){}",
+            f.value,
+            sg,
+            f.segments.join(" + "),
+            f.frames,
+            f.reason.as_deref().map_or(String::new(), |r| format!("; {r}"))
+        ),
+        (estimator::calibrate::FactorStatus::AtBound, _) => {
+            format!("{:.4} AT BOUND: {}", f.value, f.reason.as_deref().unwrap_or(""))
+        }
+        (_, sg) => format!(
+            "{:.4} +- {:.4}  {}",
+            f.value,
+            sg.unwrap_or(f64::NAN),
+            f.reason
+                .as_deref()
+                .unwrap_or("not identified by this flight: prior kept")
+        ),
+    }
 }
 
 /// Per-frame CSV of the estimate (SI, unit-suffixed columns).

@@ -91,13 +91,11 @@ fn g650_self_calibration_identifies_thrust_drag_and_biases_and_keeps_the_other_p
         &mapping,
         &aircraft,
         "g650.toml",
-        &EstimateOptions {
-            calibrate: true,
-            ..Default::default()
-        },
+        &EstimateOptions::default(),
     )
     .unwrap();
-    let c = out.report.calibration.as_ref().expect("calibration on request");
+    eprintln!("{}", out.text);
+    let c = out.report.calibration.as_ref().expect("calibration by default");
     assert!(c.applied);
     let kinds: Vec<&str> = c.segments.iter().map(|s| s.kind).collect();
     // Brake holds at rest and take-off rolls; the airborne frames after
@@ -130,14 +128,41 @@ fn g650_self_calibration_identifies_thrust_drag_and_biases_and_keeps_the_other_p
         assert_eq!(f(n).status, FactorStatus::PriorKept, "{n}");
         assert!(f(n).reason.is_some());
     }
+    // The approach configuration is not calibrated (no usable airborne
+    // segment), and the report says so per factor.
+    assert_eq!(c.airborne_factors.len(), 4);
+    for a in &c.airborne_factors {
+        assert_eq!(a.status, FactorStatus::PriorKept, "{a:?}");
+        assert!(
+            a.reason.as_deref().unwrap().contains("no airborne segment"),
+            "{a:?}"
+        );
+    }
     assert!(out.text.contains("calibration: applied"));
-    // Off by default: no calibration in the report, the a priori estimate.
+    assert!(out.text.contains("applied to the ground roll"));
+    assert!(out.text.contains("reported, not applied to the ground roll"));
+    // The calibrated section A of both take-off rolls (no wheel braking) is
+    // rolling resistance: positive and below 0.04.
+    let take_offs: Vec<_> = out
+        .report
+        .events
+        .iter()
+        .filter(|e| e.kind == EventKind::TakeOff)
+        .collect();
+    for e in &take_offs {
+        let a = e.thirds[0].mu_braking_mean.expect("section A estimated");
+        assert!((0.0..0.04).contains(&a), "section A mu_braking {a}");
+    }
+    // --no-calibrate: no calibration in the report, the a priori estimate.
     let off = estimate_file(
         &path,
         &mapping,
         &aircraft,
         "g650.toml",
-        &EstimateOptions::default(),
+        &EstimateOptions {
+            calibrate: false,
+            ..Default::default()
+        },
     )
     .unwrap();
     assert!(off.report.calibration.is_none());

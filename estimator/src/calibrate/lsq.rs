@@ -193,6 +193,9 @@ pub struct Fit {
     /// identified factors (1 is perfectly separated).
     pub condition_number: f64,
     pub group_rms: [f64; NG],
+    /// The free roll's rolling-resistance error, estimated with the factors:
+    /// value and posterior sigma in prior sigmas (None without free roll).
+    pub rolling_resistance: Option<(f64, f64)>,
     pub notes: Vec<String>,
 }
 
@@ -206,8 +209,10 @@ enum State {
 struct Solved {
     active: Vec<usize>,
     delta: Vec<f64>,
-    /// The rolling-resistance nuisance's estimate (in its sigmas).
+    /// The rolling-resistance nuisance's estimate and posterior sigma (in
+    /// its prior sigmas).
     rr_delta: f64,
+    rr_sigma: f64,
     /// Posterior sigma of each free factor from data and prior alone, with
     /// the rolling-resistance nuisance estimated alongside (not the fixed
     /// factors' propagated prior): the measure of how much this flight
@@ -283,6 +288,7 @@ fn solve(rows: &[Row], r0s: &[f64], w: &[f64; NG], active: &[usize], prior: &[f6
             active: vec![],
             delta: vec![],
             rr_delta: 0.0,
+            rr_sigma: 1.0,
             own_sigma: vec![],
             cov,
         };
@@ -329,6 +335,7 @@ fn solve(rows: &[Row], r0s: &[f64], w: &[f64; NG], active: &[usize], prior: &[f6
         active: active.to_vec(),
         delta: delta.iter().take(n).copied().collect(),
         rr_delta: delta[n],
+        rr_sigma: inv[(n, n)].max(0.0).sqrt(),
         own_sigma: (0..n).map(|p| inv[(p, p)].max(0.0).sqrt()).collect(),
         cov,
     }
@@ -520,12 +527,10 @@ pub fn fit(
     if rows.is_empty() {
         notes.push("no segment where the tyre forces are known: nothing calibrated".into());
     }
-    if let Some(s) = last.as_ref().filter(|_| rows.iter().any(|r| r.rr_sens != 0.0)) {
-        notes.push(format!(
-            "free roll: the rolling resistance, the free roll's reference, estimated with the factors as a nuisance (prior: the file's value, one sigma its declared uncertainty): {:+.2} sigma from the file's",
-            s.rr_delta
-        ));
-    }
+    let rolling_resistance = last
+        .as_ref()
+        .filter(|_| rows.iter().any(|r| r.rr_sens != 0.0))
+        .map(|s| (s.rr_delta, s.rr_sigma));
     let kinds = [
         SegmentKind::Airborne,
         SegmentKind::FreeRoll,
@@ -639,6 +644,7 @@ pub fn fit(
         covariance,
         condition_number,
         group_rms: rms,
+        rolling_resistance,
         notes,
     }
 }

@@ -42,9 +42,13 @@ use serde::Serialize;
 #[derive(Clone, Debug, PartialEq)]
 pub struct CalibrationConfig {
     /// One-sigma fractional error of the aircraft file's rolling resistance,
-    /// which the free roll takes as the longitudinal tyre force (default
-    /// 0.25: 0.02 +- 0.005, the spread of carcass hysteresis over speed and
-    /// load for business-jet tyres).
+    /// which the free roll takes as the longitudinal tyre force; the error
+    /// is a nuisance estimated with the factors (default 0.5: 0.02 +- 0.01,
+    /// the spread of carcass hysteresis over speed, load and tyre, 0.012 to
+    /// 0.031 in the simulator's Balkwill model, plus a wet or contaminated
+    /// runway's displacement drag, which the calibration cannot tell from
+    /// aerodynamic drag and which is what is being measured: the runway
+    /// state is not known when calibrating).
     pub rolling_resistance_sigma_fraction: f64,
     pub limits: CalibrationLimits,
     /// Apply the pitching-moment trim identified on the approach to the
@@ -405,6 +409,16 @@ pub fn calibrate(
                 "ground roll: drag_scale and thrust_scale are correlated {corr:.2} after the fit: at idle thrust the free roll determines their combination (drag less idle thrust) better than either, and that combination is what the braking estimate needs; the covariance carries it into mu_sigma"
             ));
         }
+    }
+    if let Some((d, sd)) = fit.rolling_resistance {
+        let f = cal.rolling_resistance_sigma_fraction;
+        notes.push(format!(
+            "free roll: the rolling resistance it takes as the tyre force, estimated with the factors as a nuisance: {:.4} +- {:.4} (the file's {:.4} +- {:.4})",
+            rr_mean * (1.0 + d * f),
+            rr_mean * sd * f,
+            rr_mean,
+            rr_mean * f
+        ));
     }
     notes.extend(fit.notes);
     Ok((

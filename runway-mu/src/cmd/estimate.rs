@@ -47,11 +47,12 @@ pub struct EstimateArgs {
     #[arg(long, value_name = "N")]
     pub filter_window: Option<usize>,
     /// Self-calibrate the aircraft model on the recording's airborne, free-roll and standing
-    /// segments (experimental, off by default: on simulated landings it has not yet been shown
-    /// to move the estimate towards the truth; docs/estimator.md, "Self-calibration").
+    /// segments (the default; kept for explicitness). The ground roll uses what the free roll
+    /// and standing segments identify; the approach's factors are reported, not applied
+    /// (docs/estimator.md, "Self-calibration").
     #[arg(long, conflicts_with = "no_calibrate")]
     pub calibrate: bool,
-    /// Use the aircraft file as it is, without self-calibration (the default).
+    /// Use the aircraft file as it is, without self-calibration.
     #[arg(long)]
     pub no_calibrate: bool,
 }
@@ -96,7 +97,7 @@ pub fn run(a: EstimateArgs) -> Result<(), String> {
         runway_heading_true_deg: a.runway_heading,
         touchdown_distance_m: a.touchdown_distance,
         filter_window: a.filter_window,
-        calibrate: a.calibrate && !a.no_calibrate,
+        calibrate: !a.no_calibrate,
     };
     let out = estimate_file(
         &a.fdr,
