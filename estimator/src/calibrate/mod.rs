@@ -19,6 +19,16 @@
 //! The full posterior covariance goes into `mu_sigma` and `mu_braking_sigma`
 //! ([`estimate_calibrated`]).
 //!
+//! The factors are per configuration: what the ground roll uses
+//! ([`Calibration::factors`]) comes from the free roll and the standing
+//! segments (the ground configuration's drag against the idle thrust, the
+//! accelerometer biases shared with the approach); the approach's own lift,
+//! drag, thrust and trim ([`Calibration::airborne_factors`]) are fitted on
+//! the airborne rows and reported, not applied: on the simulator's approach
+//! landings they moved the braking mu away from the truth when applied to
+//! the ground roll. The free roll's reference, the file's rolling
+//! resistance, is a nuisance estimated with the factors.
+//!
 //! The columns of the linear model are formed by running the estimator
 //! itself ([`crate::estimate_offline`]) with each factor stepped: no second
 //! copy of the equations. Allocation is fine here (offline); the per-frame
