@@ -3,11 +3,18 @@
 //! Model: each row's residual is affine in the factors,
 //! `r(theta) = r0 + a . (theta - theta0)`, and should vanish. Rows fall in
 //! groups (airborne force x, z, moment y; free roll; standing x, z), each
-//! with its own residual variance `s_g^2`, estimated from the residuals, and
-//! a correlation inflation `(1 + rho) / (1 - rho)` from the residuals'
-//! lag-1 autocorrelation `rho` (the window smooths neighbouring frames
-//! together and model errors are slow, so frames are not independent
-//! samples). Weights `1 / (s_g^2 infl_g)`.
+//! with its own residual variance `s_g^2`, estimated from the residuals of
+//! a fit with ten times wider priors (the data's scatter, not the prior's
+//! pull), and a correlation inflation `(1 + rho) / (1 - rho)` from the
+//! residuals' lag-1 autocorrelation `rho` (the window smooths neighbouring
+//! frames together and model errors are slow, so frames are not independent
+//! samples), at most the frames per contiguous run. Weights
+//! `1 / (s_g^2 infl_g)`.
+//!
+//! Parameters ([`NP`]): the ground roll's factors ([`FactorKind::ALL`]),
+//! then the approach configuration's own ([`AIRBORNE_KINDS`]); the
+//! rolling-resistance error of the free roll's reference is a nuisance
+//! estimated alongside (prior one sigma).
 //!
 //! Each factor has a Gaussian prior about its a priori value with the
 //! aircraft file's declared sigma; the normal matrix gets `1 / sigma^2` on
@@ -21,9 +28,9 @@
 //! 3. a value outside the bounds: fixed at the bound, reported, the others
 //!    refitted.
 //!
-//! Covariance: the posterior of the free factors, plus the free roll's
-//! rolling-resistance error and the fixed factors' prior variance
-//! propagated through the cross terms; the full matrix is returned.
+//! Covariance: the posterior of the free factors (with the rolling-resistance
+//! nuisance marginalised) plus the fixed factors' prior variance propagated
+//! through the cross terms; the full matrix is returned.
 
 use super::factors::{FactorKind, FactorSet};
 use super::segments::{Segment, SegmentKind};
@@ -391,12 +398,14 @@ fn group_stats(rows: &[Row], r0s: &[f64], s: &Solved) -> ([f64; NG], [f64; NG]) 
         }
         let ss: f64 = idx.iter().map(|&i| res[i] * res[i]).sum();
         rms[g] = (ss / idx.len() as f64).sqrt();
-        let (mut num, mut den) = (0.0, 0.0);
+        let (mut num, mut den, mut runs) = (0.0, 0.0, 1usize);
         for w in idx.windows(2) {
             let (i, j) = (w[0], w[1]);
             if rows[j].frame == rows[i].frame + 1 {
                 num += res[i] * res[j];
                 den += 0.5 * (res[i] * res[i] + res[j] * res[j]);
+            } else {
+                runs += 1;
             }
         }
         let rho = if den > 0.0 {
@@ -404,7 +413,10 @@ fn group_stats(rows: &[Row], r0s: &[f64], s: &Solved) -> ([f64; NG], [f64; NG]) 
         } else {
             0.0
         };
-        infl[g] = (1.0 + rho) / (1.0 - rho);
+        // At most the frames per contiguous run: a correlation time longer
+        // than the run (a slow model error) still leaves each run one
+        // sample of its mean, which the AR(1) formula would count as less.
+        infl[g] = ((1.0 + rho) / (1.0 - rho)).min((idx.len() as f64 / runs as f64).max(1.0));
     }
     (rms, infl)
 }
