@@ -6,11 +6,11 @@
 //! of the simulator crate alone (no Rerun, no FMI), which
 //! scripts/bench-jsbsim.sh times next to JSBSim.
 //!
-//! `cargo run --release -p runway-friction-sim --example landing_speed -- [N] [--rate HZ] [--substeps N] [--surface NAME] [--truth-only]`
+//! `cargo run --release -p runway-friction-sim --example landing_speed -- [N] [--rate HZ] [--substeps N] [--integrator rk4|rk3|rk2] [--surface NAME] [--truth-only]`
 
 use estimator::Aircraft;
 use runway_friction_sim::tyre::Surface;
-use runway_friction_sim::{run_landing, RunOptions, Scenario, Simulator, TruthAircraft};
+use runway_friction_sim::{run_landing, RigidBodyIntegrator, RunOptions, Scenario, Simulator, TruthAircraft};
 use std::time::Instant;
 
 /// One landing: (wall seconds, simulated seconds to the stop).
@@ -39,6 +39,7 @@ fn main() -> Result<(), String> {
     let mut n = 5usize;
     let mut rate = None;
     let mut substeps = None;
+    let mut integrator = None;
     let mut surface = Surface::wet();
     let mut truth_only = false;
     let mut args = std::env::args().skip(1);
@@ -51,6 +52,15 @@ fn main() -> Result<(), String> {
             "--substeps" => {
                 let v = args.next().ok_or("--substeps needs a count")?;
                 substeps = Some(v.parse::<u32>().map_err(|e| format!("--substeps {v}: {e}"))?);
+            }
+            "--integrator" => {
+                let v = args.next().ok_or("--integrator needs rk4, rk3 or rk2")?;
+                integrator = Some(match v.as_str() {
+                    "rk4" => RigidBodyIntegrator::Rk4,
+                    "rk3" => RigidBodyIntegrator::Rk3,
+                    "rk2" => RigidBodyIntegrator::Rk2,
+                    _ => return Err(format!("--integrator {v}: rk4, rk3 or rk2")),
+                });
             }
             "--surface" => {
                 let v = args.next().ok_or("--surface needs a name")?;
@@ -66,6 +76,9 @@ fn main() -> Result<(), String> {
     }
     if let Some(n) = substeps {
         sc.landing.wheel_substeps = n;
+    }
+    if let Some(i) = integrator {
+        sc.landing.rigid_body_integrator = i;
     }
     let mut best = f64::INFINITY;
     let mut stop = 0.0;

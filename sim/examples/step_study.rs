@@ -11,7 +11,9 @@
 
 use estimator::Aircraft;
 use runway_friction_sim::tyre::Surface;
-use runway_friction_sim::{run_landing, FdrConfig, RunOptions, Scenario, Simulator, Summary, TruthAircraft};
+use runway_friction_sim::{
+    run_landing, FdrConfig, RigidBodyIntegrator, RunOptions, Scenario, Simulator, Summary, TruthAircraft,
+};
 use std::time::Instant;
 
 fn summary(ac: &Aircraft, sc: &Scenario) -> Summary {
@@ -55,12 +57,21 @@ fn truth_ms_per_sim_s(sc: &Scenario) -> f64 {
     t0.elapsed().as_secs_f64() * 1e3 / sim_s
 }
 
-/// `RATExN` (or `RATE`: single rate).
-fn parse_scheme(a: &str) -> (f64, u32) {
+/// `RATExN[rkK]` (or `RATE`: single rate); `rk3` / `rk2` select the
+/// multirate rigid body's Runge-Kutta method (default RK4).
+fn parse_scheme(a: &str) -> (f64, u32, RigidBodyIntegrator) {
+    let (a, integrator) = match a.split_once("rk") {
+        Some((head, "4")) => (head, RigidBodyIntegrator::Rk4),
+        Some((head, "3")) => (head, RigidBodyIntegrator::Rk3),
+        Some((head, "2")) => (head, RigidBodyIntegrator::Rk2),
+        Some(_) => panic!("scheme RATExNrkK: K is 2, 3 or 4"),
+        None => (a, RigidBodyIntegrator::Rk4),
+    };
     let (r, n) = a.split_once('x').unwrap_or((a, "1"));
     (
         r.parse().expect("scheme RATExN: RATE in Hz"),
         n.parse().expect("scheme RATExN: N sub-steps"),
+        integrator,
     )
 }
 
@@ -68,7 +79,7 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     // `--approach`: the landings fly the 3 deg approach from 400 ft first.
     let approach = args.iter().any(|a| a == "--approach");
-    let schemes: Vec<(f64, u32)> = args
+    let schemes: Vec<(f64, u32, RigidBodyIntegrator)> = args
         .iter()
         .filter(|a| *a != "--approach")
         .map(|a| parse_scheme(a))
@@ -85,6 +96,9 @@ fn main() {
             (125.0, 8),
             (100.0, 10),
         ]
+        .into_iter()
+        .map(|(r, n)| (r, n, RigidBodyIntegrator::Rk4))
+        .collect()
     } else {
         schemes
     };
@@ -97,6 +111,7 @@ fn main() {
         }
         sc.landing.step_rate_hz = 1000.0;
         sc.landing.wheel_substeps = 1;
+        sc.landing.rigid_body_integrator = RigidBodyIntegrator::Rk4;
         let r = summary(&ac, &sc);
         let r_exact = exact_estimate(&ac, &sc);
         println!(
@@ -110,16 +125,22 @@ fn main() {
             r_exact,
             truth_ms_per_sim_s(&sc)
         );
-        for &(hz, n) in &schemes {
+        for &(hz, n, integrator) in &schemes {
             sc.landing.step_rate_hz = hz;
             sc.landing.wheel_substeps = n;
+            sc.landing.rigid_body_integrator = integrator;
             let s = summary(&ac, &sc);
             let rel = |a: f64, b: f64| 100.0 * (a - b) / b;
             println!(
-                "{:<9} {:>7.0} x {:<3}  {:>+8.4}   {:>+13.4}  {:>+13.4}  {:>+17.4}   {:.3}",
+                "{:<9} {:>7.0} x {:<3} {:<3}  {:>+8.4}   {:>+13.4}  {:>+13.4}  {:>+17.4}   {:.3}",
                 surface.name,
                 hz,
                 n,
+                match (n, integrator) {
+                    (1, _) | (_, RigidBodyIntegrator::Rk4) => "rk4",
+                    (_, RigidBodyIntegrator::Rk3) => "rk3",
+                    (_, RigidBodyIntegrator::Rk2) => "rk2",
+                },
                 rel(s.stopping_distance_m, r.stopping_distance_m),
                 rel(s.mu_true_mean_full_braking, r.mu_true_mean_full_braking),
                 rel(s.mu_est_mean_full_braking, r.mu_est_mean_full_braking),

@@ -45,7 +45,7 @@ use crate::gear::{
     AIRBORNE_SLIP_RELAXATION_S,
 };
 use crate::rigid_body::{quaternion_rate, MassModel};
-use crate::scenario::{LandingConfig, Scenario};
+use crate::scenario::{LandingConfig, RigidBodyIntegrator, Scenario};
 use crate::truth::aero::Surfaces;
 use crate::truth::aero::{aero_forces_with, SurfaceTerms};
 use crate::truth::{AeroInputs, Atmosphere, EngineState, RateLimited, TruthAircraft};
@@ -1038,12 +1038,37 @@ impl Simulator {
         // The first stage is at the step's start, whose leg kinematics
         // (under the same steering) the sub-steps interpolated from.
         let (k1, _) = self.evaluate_with(t, &x0, &u, TyreForces::Held(&mean, air, Some(&kin0)), false);
-        let (k2, _) = self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k1, 0.5 * big_h), &u, held, false);
-        let (k3, _) = self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k2, 0.5 * big_h), &u, held, false);
-        let (k4, _) = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), &u, held, false);
         let mut x = x0;
-        for i in 0..WHEEL {
-            x[i] += big_h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        match self.scenario.landing.rigid_body_integrator {
+            RigidBodyIntegrator::Rk4 => {
+                let (k2, _) =
+                    self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k1, 0.5 * big_h), &u, held, false);
+                let (k3, _) =
+                    self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k2, 0.5 * big_h), &u, held, false);
+                let (k4, _) = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), &u, held, false);
+                for i in 0..WHEEL {
+                    x[i] += big_h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+                }
+            }
+            RigidBodyIntegrator::Rk3 => {
+                // Ralston's third-order method (nodes 0, 1/2, 3/4).
+                let (k2, _) =
+                    self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k1, 0.5 * big_h), &u, held, false);
+                let (k3, _) =
+                    self.evaluate_with(t + 0.75 * big_h, &axpy(&x0, &k2, 0.75 * big_h), &u, held, false);
+                for i in 0..WHEEL {
+                    x[i] += big_h / 9.0 * (2.0 * k1[i] + 3.0 * k2[i] + 4.0 * k3[i]);
+                }
+            }
+            RigidBodyIntegrator::Rk2 => {
+                // Ralston's second-order method (nodes 0, 2/3).
+                let c2 = 2.0 / 3.0;
+                let (k2, _) =
+                    self.evaluate_with(t + c2 * big_h, &axpy(&x0, &k1, c2 * big_h), &u, held, false);
+                for i in 0..WHEEL {
+                    x[i] += big_h * (0.25 * k1[i] + 0.75 * k2[i]);
+                }
+            }
         }
         let qn = quat(&x);
         x[QUAT..QUAT + 4].copy_from_slice(&[qn.w, qn.i, qn.j, qn.k]);

@@ -390,7 +390,13 @@ pub struct FdrRecorder {
     mass_kg: f64,
     n_engines: usize,
     held_height_m: f64,
+    /// The previous truth sample (the sampling instants between it and the
+    /// current one are interpolated).
+    prev: Option<TruthSample>,
 }
+
+/// Tolerance of the sampling instants against the truth's time stamps.
+const SAMPLE_TIME_EPS_S: f64 = 1e-9;
 
 fn wrap_360(deg: f64) -> f64 {
     let d = deg.rem_euclid(360.0);
@@ -416,6 +422,7 @@ impl FdrRecorder {
             mass_kg: aircraft.mass.mass_kg,
             n_engines: aircraft.engines.len(),
             held_height_m: 0.0,
+            prev: None,
         })
     }
 
@@ -468,15 +475,71 @@ impl FdrRecorder {
     }
 
     /// Feed one truth sample; returns a frame when one falls due.
+    ///
+    /// A parameter whose sampling instant falls between the previous truth
+    /// sample and this one (a simulator step that is not a divisor of the
+    /// recorder's intervals) is sampled at its instant, linearly
+    /// interpolated between the two truth samples (a discrete: the nearer
+    /// one); a frame carries only values sampled at or before its time.
+    /// Where the instants fall on truth samples (within 1 ns) the sample is
+    /// used as it is.
     pub fn push(&mut self, t: &TruthSample) -> Option<FdrFrame> {
-        const EPS: f64 = 1e-9;
+        let frame_time = self.next_frame as f64 * self.frame_interval_s();
+        let frame_due = t.time_s + SAMPLE_TIME_EPS_S >= frame_time;
+        // Parameters due at or before the frame go into it, later ones after.
+        self.sample_due(t, if frame_due { frame_time } else { t.time_s });
+        if frame_due || !self.has_value {
+            self.held_height_m = match &self.prev {
+                Some(p) if frame_due && frame_time < t.time_s - SAMPLE_TIME_EPS_S => {
+                    let f = (frame_time - p.time_s) / (t.time_s - p.time_s);
+                    p.aero_height_m + f * (t.aero_height_m - p.aero_height_m)
+                }
+                _ => t.aero_height_m,
+            };
+        }
+        self.has_value = true;
+        let frame = if frame_due {
+            self.next_frame += 1;
+            let f = self.frame(frame_time);
+            self.sample_due(t, t.time_s);
+            Some(f)
+        } else {
+            None
+        };
+        self.prev = Some(*t);
+        frame
+    }
+
+    /// Sample every parameter whose next instant is at or before `limit_s`
+    /// (at most this truth sample's time).
+    fn sample_due(&mut self, t: &TruthSample, limit_s: f64) {
         for ch in 0..N_CHANNELS {
-            if t.time_s + EPS < self.next_sample_s[ch] {
+            let instant = self.next_sample_s[ch];
+            if limit_s + SAMPLE_TIME_EPS_S < instant {
                 continue;
             }
             let spec = self.specs[ch];
-            let mut v = Self::measure(ch, t);
             let discrete = ch == Channel::AirGround as usize;
+            let mut v = match &self.prev {
+                Some(p) if instant < t.time_s - SAMPLE_TIME_EPS_S && p.time_s < instant => {
+                    let f = (instant - p.time_s) / (t.time_s - p.time_s);
+                    let (v0, v1) = (Self::measure(ch, p), Self::measure(ch, t));
+                    if discrete {
+                        if f < 0.5 {
+                            v0
+                        } else {
+                            v1
+                        }
+                    } else if ch == Channel::Heading as usize {
+                        // The shorter way round.
+                        let d = (v1 - v0 + 180.0).rem_euclid(360.0) - 180.0;
+                        wrap_360(v0 + f * d)
+                    } else {
+                        v0 + f * (v1 - v0)
+                    }
+                }
+                _ => Self::measure(ch, t),
+            };
             let unused_engine =
                 ch >= Channel::Thrust0 as usize && ch - Channel::Thrust0 as usize >= self.n_engines;
             if !discrete && !unused_engine {
@@ -501,19 +564,9 @@ impl FdrRecorder {
             }
             self.held[ch] = v;
             // Next sample on the parameter's own grid.
-            let k = ((t.time_s + EPS) / spec.interval_s).floor() + 1.0;
+            let k = ((t.time_s + SAMPLE_TIME_EPS_S) / spec.interval_s).floor() + 1.0;
             self.next_sample_s[ch] = k * spec.interval_s;
         }
-        if t.time_s + EPS >= self.next_frame as f64 * self.frame_interval_s() || !self.has_value {
-            self.held_height_m = t.aero_height_m;
-        }
-        self.has_value = true;
-        let frame_time = self.next_frame as f64 * self.frame_interval_s();
-        if t.time_s + EPS < frame_time {
-            return None;
-        }
-        self.next_frame += 1;
-        Some(self.frame(frame_time))
     }
 
     fn frame(&self, time_s: f64) -> FdrFrame {

@@ -44,6 +44,6 @@ pub use landing::{
     estimator_config, run_landing, run_landing_with, FrictionEstimator, LandingObserver, LandingResult,
     RunOptions, Summary,
 };
-pub use scenario::{LandingConfig, Runway, Scenario, SimError};
+pub use scenario::{LandingConfig, RigidBodyIntegrator, Runway, Scenario, SimError};
 pub use truth::TruthAircraft;
 pub use wind::{CrosswindProfile, WindField};

@@ -158,6 +158,34 @@ impl Runway {
 pub const DEFAULT_STEP_RATE_HZ: f64 = 200.0;
 pub const DEFAULT_WHEEL_SUBSTEPS: u32 = 2;
 
+pub const DEFAULT_RIGID_BODY_INTEGRATOR: RigidBodyIntegrator = RigidBodyIntegrator::Rk4;
+
+/// Explicit Runge-Kutta method of the multirate scheme's rigid body (its
+/// stiff part, the wheels, is sub-cycled implicitly; see docs/simulator.md,
+/// "Integration scheme").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RigidBodyIntegrator {
+    /// Classical fourth-order Runge-Kutta: four derivative evaluations per step.
+    #[default]
+    Rk4,
+    /// Ralston's third-order method: three evaluations.
+    Rk3,
+    /// Ralston's second-order method: two evaluations.
+    Rk2,
+}
+
+impl RigidBodyIntegrator {
+    /// Derivative evaluations per step.
+    pub fn stages(self) -> usize {
+        match self {
+            Self::Rk4 => 4,
+            Self::Rk3 => 3,
+            Self::Rk2 => 2,
+        }
+    }
+}
+
 /// Upper bound on `LandingConfig::wheel_substeps` (a typo guard).
 pub const MAX_WHEEL_SUBSTEPS: u32 = 1000;
 
@@ -178,6 +206,9 @@ pub struct LandingConfig {
     /// state with the antiskid at the step rate (the study's 1 kHz
     /// reference: `step_rate_hz = 1000`, `wheel_substeps = 1`).
     pub wheel_substeps: u32,
+    /// Explicit Runge-Kutta method of the rigid body in the multirate
+    /// scheme (`wheel_substeps > 1`; single-rate runs are classical RK4).
+    pub rigid_body_integrator: RigidBodyIntegrator,
     /// CG height above the runway at t = 0 (runway-normal).
     pub initial_cg_height_m: f64,
     /// Ground speed at t = 0.
@@ -220,6 +251,7 @@ impl Default for LandingConfig {
         Self {
             step_rate_hz: DEFAULT_STEP_RATE_HZ,
             wheel_substeps: DEFAULT_WHEEL_SUBSTEPS,
+            rigid_body_integrator: DEFAULT_RIGID_BODY_INTEGRATOR,
             initial_cg_height_m: 6.4 * FT_TO_M,
             initial_ground_speed_mps: 100.0 * KT_TO_MPS,
             initial_alpha_rad: 1f64.to_radians(),

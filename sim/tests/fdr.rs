@@ -122,3 +122,41 @@ fn invalid_recorder_settings_are_rejected_by_name() {
     let e = FdrRecorder::new(cfg, &Aircraft::default_bizjet()).unwrap_err();
     assert!(e.contains("frame_rate_hz"), "{e}");
 }
+
+/// A truth at 30 Hz (its steps fall on none of the 8 Hz recorder's
+/// instants): every exact-recorded parameter equals the linear ramp at its
+/// own sampling instant (the interpolation between the bracketing samples),
+/// heading through north included, frames stamped on their grid, and the
+/// air/ground discrete taken from the nearer sample.
+#[test]
+fn steps_off_the_recorder_grid_are_interpolated_at_the_sampling_instants() {
+    let truth: Vec<TruthSample> = synthetic(4001)
+        .into_iter()
+        .filter(|t| (t.time_s * 1e3).round() as usize % 33 == 0)
+        .collect();
+    let mut cfg = FdrConfig::appendix_m();
+    cfg.quantise = false;
+    let frames = record(cfg, &truth);
+    // Frames at 0, 0.125, ... 3.875 s (the last truth sample is at 3.993 s).
+    assert_eq!(frames.len(), 32);
+    for (j, f) in frames.iter().enumerate() {
+        let t = j as f64 * 0.125;
+        assert!((f.sample.time_s - t).abs() < 1e-12);
+        let t_pitch = (t / 0.25 + 1e-9).floor() * 0.25;
+        assert!(
+            (f.sample.attitude.pitch_rad.to_degrees() - 0.9 * t_pitch).abs() < 1e-9,
+            "pitch at {t}: {}",
+            f.sample.attitude.pitch_rad.to_degrees()
+        );
+        let t_hdg = t.floor();
+        let want = (-2.0 + 3.0 * t_hdg).rem_euclid(360.0);
+        let got = f.sample.attitude.yaw_rad.to_degrees();
+        assert!((got - want).abs() < 1e-9, "heading at {t}: {got} vs {want}");
+        // Longitudinal acceleration every 0.25 s: -0.1 t g.
+        assert!((f.sample.specific_force_body_mps2.x() / G0_MPS2 + 0.1 * t_pitch).abs() < 1e-12);
+        // Air/ground every 0.25 s: weight on wheels from 0.6 s; the samples
+        // bracketing 0.75 s are 0.726 (on the ground) and 0.759 s.
+        let t_wow = (t / 0.25 + 1e-9).floor() * 0.25;
+        assert_eq!(f.sample.on_ground, Some(t_wow > 0.6), "air/ground at {t}");
+    }
+}
