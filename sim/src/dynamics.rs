@@ -47,7 +47,7 @@ use crate::gear::{
 use crate::rigid_body::{quaternion_rate, MassModel};
 use crate::scenario::{LandingConfig, RigidBodyIntegrator, Scenario};
 use crate::truth::aero::Surfaces;
-use crate::truth::aero::{aero_forces_with, SurfaceTerms};
+use crate::truth::aero::{aero_forces_with, AeroForces, SurfaceTerms};
 use crate::truth::{AeroInputs, Atmosphere, EngineState, RateLimited, TruthAircraft};
 use crate::tyre::{self, Surface};
 use crate::wind::WindField;
@@ -88,7 +88,35 @@ enum TyreForces<'a> {
         &'a [(f64, f64); N_GEAR],
         crate::truth::AirState,
         Option<&'a [LegKinematics; N_GEAR]>,
+        Option<&'a AeroForces>,
     ),
+}
+
+/// What the truth evaluation at the current state computed that the next
+/// step's first rigid-body stage, at the same state, can reuse bit for bit:
+/// the legs' contact kinematics (under the steering it used) and the
+/// aerodynamic force and moment (under its spoiler and surface positions).
+#[derive(Clone, Copy, Debug, Default)]
+struct StepStart {
+    kinematics: [LegKinematics; N_GEAR],
+    steering_rad: f64,
+    aero: AeroForces,
+    spoiler_fraction: f64,
+    surfaces: Surfaces,
+}
+
+impl StepStart {
+    /// The aerodynamics at the step's start if the controls they depend on
+    /// have not moved since the truth evaluation.
+    fn aero_under(&self, u: &Controls) -> Option<&AeroForces> {
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        let (s, v) = (&self.surfaces, &u.surfaces);
+        (same(self.spoiler_fraction, u.spoiler_fraction)
+            && same(s.elevator_rad, v.elevator_rad)
+            && same(s.aileron_rad, v.aileron_rad)
+            && same(s.rudder_rad, v.rudder_rad))
+        .then_some(&self.aero)
+    }
 }
 
 /// Linearly implicit (Rosenbrock-type, trapezoidal weight) wheel update:
@@ -236,6 +264,8 @@ pub struct Simulator {
     /// The state derivative at the current state (from the truth evaluation):
     /// the multirate scheme's predictor.
     dx_truth: StateVec,
+    /// The truth evaluation's kinematics and aerodynamics at the current state.
+    step_start: StepStart,
     /// Wheel and antiskid sub-steps per rigid-body step (1: single-rate RK4).
     wheel_substeps: usize,
     /// Each leg's tyre model with its inputs validated (multirate wheels).
@@ -425,6 +455,7 @@ impl Simulator {
             autopilot: None,
             truth: TruthSample::default(),
             dx_truth: [0.0; NX],
+            step_start: StepStart::default(),
             wheel_substeps,
             curves,
             touchdown_crossing: None,
@@ -483,9 +514,18 @@ impl Simulator {
 
     /// The truth (and the derivative) at the current state and controls.
     fn refresh_truth(&mut self) {
-        let (dx, truth) = self.evaluate(self.time_s(), &self.x, &self.controls);
+        let mut start = StepStart::default();
+        let (dx, truth) = self.evaluate_with(
+            self.time_s(),
+            &self.x,
+            &self.controls,
+            TyreForces::Instantaneous,
+            true,
+            Some(&mut start),
+        );
         self.dx_truth = dx;
         self.truth = truth;
+        self.step_start = start;
     }
     /// Free-rolling wheel speeds at the current ground speed.
     pub fn spin_up_wheels(&mut self) {
@@ -654,11 +694,6 @@ impl Simulator {
         Rotation::from_matrix_unchecked(quat(x).to_rotation_matrix())
     }
 
-    /// State derivative and the truth at `(t, x)` under `u`.
-    fn evaluate(&self, t: f64, x: &StateVec, u: &Controls) -> (StateVec, TruthSample) {
-        self.evaluate_with(t, x, u, TyreForces::Instantaneous, true)
-    }
-
     /// The rigid body as the legs see it at `x`.
     fn body_state<'a>(x: &StateVec, c: &'a Rotation<Body, Runway>) -> BodyState<'a> {
         BodyState {
@@ -677,7 +712,9 @@ impl Simulator {
     }
 
     /// State derivative at `(t, x)` under `u`; the truth's attitude outputs
-    /// are filled only when `full` (the RK4 stages do not need them).
+    /// are filled only when `full` (the RK4 stages do not need them); with
+    /// `record` (instantaneous tyre forces) the legs' kinematics and the
+    /// aerodynamics are kept for the next step's first stage.
     fn evaluate_with(
         &self,
         t: f64,
@@ -685,6 +722,7 @@ impl Simulator {
         u: &Controls,
         tyres: TyreForces,
         full: bool,
+        mut record: Option<&mut StepStart>,
     ) -> (StateVec, TruthSample) {
         let ac = &self.aircraft;
         let lc = &self.scenario.landing;
@@ -724,6 +762,9 @@ impl Simulator {
                     );
                     tyre_f_b += out.force_body_n;
                     tyre_m_b += out.moment_body_n_m;
+                    if let Some(r) = record.as_deref_mut() {
+                        r.kinematics[i] = out.kinematics;
+                    }
                     dx[WHEEL + i] = out.wheel_acceleration_radps2;
                     dx[SLIP + i] = out.tyre_slip_rate_per_s;
                     truth.gear[i] = GearTruth {
@@ -733,7 +774,7 @@ impl Simulator {
                     };
                 }
             }
-            TyreForces::Held(coefficients, _, known) => {
+            TyreForces::Held(coefficients, _, known, _) => {
                 for (i, leg) in self.gear.iter().enumerate() {
                     let k = match known {
                         Some(kin) => kin[i],
@@ -748,43 +789,63 @@ impl Simulator {
         }
 
         let wind = self.wind.wind_runway_mps(t);
-        let ad = air_data(
-            &AirDataContext {
-                atmosphere: &self.atmosphere,
-                c_ned_runway: &self.c_ned_runway,
-                aero_reference_body_m: self.aero_reference,
-                held_air: match tyres {
-                    TyreForces::Held(_, air, _) => Some(air),
-                    TyreForces::Instantaneous => None,
+        let air_data_here = || {
+            air_data(
+                &AirDataContext {
+                    atmosphere: &self.atmosphere,
+                    c_ned_runway: &self.c_ned_runway,
+                    aero_reference_body_m: self.aero_reference,
+                    held_air: match tyres {
+                        TyreForces::Held(_, air, _, _) => Some(air),
+                        TyreForces::Instantaneous => None,
+                    },
                 },
-            },
-            &c,
-            pos,
-            vel,
-            wind,
-        );
-        let aero = if lc.aero_enabled {
-            aero_forces_with(
-                &ac.aero,
-                &ac.reference,
-                self.aero_reference,
-                &AeroInputs {
-                    alpha_rad: ad.alpha_rad,
-                    beta_rad: ad.beta_rad,
-                    true_airspeed_mps: ad.true_airspeed_mps,
-                    air_density_kg_m3: ad.air.density_kg_m3,
-                    mach: ad.mach,
-                    flap_rad: lc.flap_rad,
-                    spoiler_position: u.spoiler_fraction,
-                    body_rates_radps: omega,
-                    height_m: ad.aero_height_m,
-                    surfaces: u.surfaces,
-                },
-                &u.aero_surface_terms,
+                &c,
+                pos,
+                vel,
+                wind,
             )
-        } else {
-            Default::default()
         };
+        let aero_from = |ad: &crate::air_data::AirData| {
+            if lc.aero_enabled {
+                aero_forces_with(
+                    &ac.aero,
+                    &ac.reference,
+                    self.aero_reference,
+                    &AeroInputs {
+                        alpha_rad: ad.alpha_rad,
+                        beta_rad: ad.beta_rad,
+                        true_airspeed_mps: ad.true_airspeed_mps,
+                        air_density_kg_m3: ad.air.density_kg_m3,
+                        mach: ad.mach,
+                        flap_rad: lc.flap_rad,
+                        spoiler_position: u.spoiler_fraction,
+                        body_rates_radps: omega,
+                        height_m: ad.aero_height_m,
+                        surfaces: u.surfaces,
+                    },
+                    &u.aero_surface_terms,
+                )
+            } else {
+                AeroForces::default()
+            }
+        };
+        let (ad, aero) = match tyres {
+            // The first stage of a step whose controls left the truth's
+            // aerodynamics unchanged (the air data are not needed there).
+            TyreForces::Held(_, _, _, Some(known)) if !full => (Default::default(), *known),
+            _ => {
+                let ad = air_data_here();
+                let aero = aero_from(&ad);
+                (ad, aero)
+            }
+        };
+        if let Some(r) = record.as_deref_mut() {
+            r.aero = aero;
+            r.spoiler_fraction = u.spoiler_fraction;
+            r.surfaces = u.surfaces;
+            r.steering_rad = u.steering_rad;
+        }
 
         let f_b = aero.force_body_n + u.thrust_force_body_n + tyre_f_b;
         let m_b = aero.moment_body_n_m + u.thrust_moment_body_n_m + tyre_m_b;
@@ -911,10 +972,10 @@ impl Simulator {
             o
         };
         let f = TyreForces::Instantaneous;
-        let (k1, _) = self.evaluate_with(t, &x0, &u, f, false);
-        let (k2, _) = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k1, 0.5 * h), &u, f, false);
-        let (k3, _) = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k2, 0.5 * h), &u, f, false);
-        let (k4, _) = self.evaluate_with(t + h, &axpy(&x0, &k3, h), &u, f, false);
+        let (k1, _) = self.evaluate_with(t, &x0, &u, f, false, None);
+        let (k2, _) = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k1, 0.5 * h), &u, f, false, None);
+        let (k3, _) = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k2, 0.5 * h), &u, f, false, None);
+        let (k4, _) = self.evaluate_with(t + h, &axpy(&x0, &k3, h), &u, f, false, None);
         let mut x = x0;
         for i in 0..NX {
             x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
@@ -953,7 +1014,14 @@ impl Simulator {
         for (p, d) in xp[..WHEEL].iter_mut().zip(&self.dx_truth[..WHEEL]) {
             *p += big_h * d;
         }
-        let kin0 = self.leg_kinematics(&x0, steering);
+        // The truth evaluation at the step's start computed the legs'
+        // kinematics: the mains' as they are, the nose's if the steering
+        // has not moved since.
+        let mut kin0 = self.step_start.kinematics;
+        if self.step_start.steering_rad.to_bits() != steering.to_bits() {
+            let c = Rotation::<Body, Runway>::from_quaternion_wxyz(quat_components(&x0));
+            kin0[NOSE] = self.gear[NOSE].kinematics(&Self::body_state(&x0, &c), steering);
+        }
         let kin1 = self.leg_kinematics(&xp, steering);
         let gs0 = x0[VEL].hypot(x0[VEL + 1]);
         let gs1 = xp[VEL].hypot(xp[VEL + 1]);
@@ -1027,7 +1095,7 @@ impl Simulator {
         let air = self
             .atmosphere
             .at_height(-(self.c_ned_runway * v3::<Runway>(&x0, POS)).z());
-        let held = TyreForces::Held(&mean, air, None);
+        let held = TyreForces::Held(&mean, air, None, None);
         let axpy = |a: &StateVec, k: &StateVec, s: f64| {
             let mut o = *a;
             for (oi, ki) in o.iter_mut().zip(k.iter()) {
@@ -1037,25 +1105,50 @@ impl Simulator {
         };
         // The first stage is at the step's start, whose leg kinematics
         // (under the same steering) the sub-steps interpolated from.
-        let (k1, _) = self.evaluate_with(t, &x0, &u, TyreForces::Held(&mean, air, Some(&kin0)), false);
+        let first = TyreForces::Held(&mean, air, Some(&kin0), self.step_start.aero_under(&u));
+        let (k1, _) = self.evaluate_with(t, &x0, &u, first, false, None);
         let mut x = x0;
         match self.scenario.landing.rigid_body_integrator {
             RigidBodyIntegrator::Rk4 => {
-                let (k2, _) =
-                    self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k1, 0.5 * big_h), &u, held, false);
-                let (k3, _) =
-                    self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k2, 0.5 * big_h), &u, held, false);
-                let (k4, _) = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), &u, held, false);
+                let (k2, _) = self.evaluate_with(
+                    t + 0.5 * big_h,
+                    &axpy(&x0, &k1, 0.5 * big_h),
+                    &u,
+                    held,
+                    false,
+                    None,
+                );
+                let (k3, _) = self.evaluate_with(
+                    t + 0.5 * big_h,
+                    &axpy(&x0, &k2, 0.5 * big_h),
+                    &u,
+                    held,
+                    false,
+                    None,
+                );
+                let (k4, _) = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), &u, held, false, None);
                 for i in 0..WHEEL {
                     x[i] += big_h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
                 }
             }
             RigidBodyIntegrator::Rk3 => {
                 // Ralston's third-order method (nodes 0, 1/2, 3/4).
-                let (k2, _) =
-                    self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k1, 0.5 * big_h), &u, held, false);
-                let (k3, _) =
-                    self.evaluate_with(t + 0.75 * big_h, &axpy(&x0, &k2, 0.75 * big_h), &u, held, false);
+                let (k2, _) = self.evaluate_with(
+                    t + 0.5 * big_h,
+                    &axpy(&x0, &k1, 0.5 * big_h),
+                    &u,
+                    held,
+                    false,
+                    None,
+                );
+                let (k3, _) = self.evaluate_with(
+                    t + 0.75 * big_h,
+                    &axpy(&x0, &k2, 0.75 * big_h),
+                    &u,
+                    held,
+                    false,
+                    None,
+                );
                 for i in 0..WHEEL {
                     x[i] += big_h / 9.0 * (2.0 * k1[i] + 3.0 * k2[i] + 4.0 * k3[i]);
                 }
@@ -1064,7 +1157,7 @@ impl Simulator {
                 // Ralston's second-order method (nodes 0, 2/3).
                 let c2 = 2.0 / 3.0;
                 let (k2, _) =
-                    self.evaluate_with(t + c2 * big_h, &axpy(&x0, &k1, c2 * big_h), &u, held, false);
+                    self.evaluate_with(t + c2 * big_h, &axpy(&x0, &k1, c2 * big_h), &u, held, false, None);
                 for i in 0..WHEEL {
                     x[i] += big_h * (0.25 * k1[i] + 0.75 * k2[i]);
                 }

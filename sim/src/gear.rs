@@ -111,6 +111,8 @@ pub struct LegOutputs {
     pub wheel_acceleration_radps2: f64,
     pub tyre_slip_rate_per_s: f64,
     pub truth: GearTruth,
+    /// The contact kinematics the outputs were computed from.
+    pub kinematics: LegKinematics,
 }
 
 /// A leg's contact kinematics at one instant (everything but the tyre model).
@@ -287,6 +289,7 @@ impl GearLeg {
                 brake_torque_n_m: u.brake_torque_n_m,
                 ..GearTruth::default()
             },
+            kinematics: k,
         }
     }
 
