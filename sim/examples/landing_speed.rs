@@ -13,21 +13,26 @@ use runway_friction_sim::tyre::Surface;
 use runway_friction_sim::{run_landing, RigidBodyIntegrator, RunOptions, Scenario, Simulator, TruthAircraft};
 use std::time::Instant;
 
-/// One landing: (wall seconds, simulated seconds to the stop).
-fn one(sc: &Scenario, truth_only: bool) -> Result<(f64, f64), String> {
+/// One landing: (wall seconds, simulated seconds to the stop). The aircraft
+/// files are parsed before the clock starts (as JSBSim's timing in
+/// tests/bench/bench_jsbsim.py starts after its script and aircraft are
+/// loaded); the simulator's set-up, trim included, is timed.
+fn one(sc: &Scenario, files: &(TruthAircraft, Aircraft), truth_only: bool) -> Result<(f64, f64), String> {
+    let (truth, aircraft) = files;
+    let opts = RunOptions {
+        keep_truth: false,
+        truth: truth.clone(),
+        ..RunOptions::default()
+    };
     let t0 = Instant::now();
     let stop_s = if truth_only {
-        let mut sim = Simulator::new(TruthAircraft::default_bizjet(), sc.clone(), 0)?;
+        let mut sim = Simulator::new(truth.clone(), sc.clone(), 0)?;
         while !sim.finished() {
             sim.step();
         }
         sim.time_s()
     } else {
-        let opts = RunOptions {
-            keep_truth: false,
-            ..RunOptions::default()
-        };
-        run_landing(&Aircraft::default_bizjet(), sc, &opts, |_| {})
+        run_landing(aircraft, sc, &opts, |_| {})
             .map_err(|e| e.to_string())?
             .summary
             .stop_time_s
@@ -80,10 +85,11 @@ fn main() -> Result<(), String> {
     if let Some(i) = integrator {
         sc.landing.rigid_body_integrator = i;
     }
+    let files = (TruthAircraft::default_bizjet(), Aircraft::default_bizjet());
     let mut best = f64::INFINITY;
     let mut stop = 0.0;
     for _ in 0..n.max(1) {
-        let (wall_s, stop_s) = one(&sc, truth_only)?;
+        let (wall_s, stop_s) = one(&sc, &files, truth_only)?;
         best = best.min(wall_s * 1e3 / stop_s);
         stop = stop_s;
     }

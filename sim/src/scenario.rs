@@ -152,13 +152,14 @@ impl Runway {
 }
 
 /// Default integration scheme (docs/simulator.md, step-size study): the
-/// rigid body at 200 Hz (0.125 s, the Appendix-M frame, is 25 steps, so
-/// recorder grids fall on steps), the wheels and antiskid at 400 Hz: within
-/// 0.04 % of the 1 kHz single-rate reference on dry, wet and snow-ice.
-pub const DEFAULT_STEP_RATE_HZ: f64 = 200.0;
-pub const DEFAULT_WHEEL_SUBSTEPS: u32 = 2;
-
-pub const DEFAULT_RIGID_BODY_INTEGRATOR: RigidBodyIntegrator = RigidBodyIntegrator::Rk4;
+/// rigid body at 100 Hz by Ralston's second-order Runge-Kutta method, the
+/// wheels and antiskid at 300 Hz (three implicit sub-steps): within 0.09 %
+/// of the 1 kHz single-rate reference on dry, wet and snow-ice. The
+/// recorder interpolates the instants that fall between steps (0.125 s is
+/// 12.5 steps).
+pub const DEFAULT_STEP_RATE_HZ: f64 = 100.0;
+pub const DEFAULT_WHEEL_SUBSTEPS: u32 = 3;
+pub const DEFAULT_RIGID_BODY_INTEGRATOR: RigidBodyIntegrator = RigidBodyIntegrator::Rk2;
 
 /// Explicit Runge-Kutta method of the multirate scheme's rigid body (its
 /// stiff part, the wheels, is sub-cycled implicitly; see docs/simulator.md,
@@ -167,11 +168,13 @@ pub const DEFAULT_RIGID_BODY_INTEGRATOR: RigidBodyIntegrator = RigidBodyIntegrat
 #[serde(rename_all = "kebab-case")]
 pub enum RigidBodyIntegrator {
     /// Classical fourth-order Runge-Kutta: four derivative evaluations per step.
-    #[default]
     Rk4,
     /// Ralston's third-order method: three evaluations.
     Rk3,
-    /// Ralston's second-order method: two evaluations.
+    /// Ralston's second-order method: two evaluations (the default: the
+    /// body's own dynamics are smooth at 100 Hz, the study's error comes
+    /// from the wheel coupling, not the body's integration order).
+    #[default]
     Rk2,
 }
 
@@ -197,7 +200,7 @@ pub const MAX_WHEEL_SUBSTEPS: u32 = 1000;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LandingConfig {
-    /// Rate of the rigid-body RK4 step (and of the truth samples, the
+    /// Rate of the rigid-body step (and of the truth samples, the
     /// steering, spoilers, engines and autopilot). See `wheel_substeps`
     /// and the step-size study in docs/simulator.md for the default.
     pub step_rate_hz: f64,

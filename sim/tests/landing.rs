@@ -20,6 +20,9 @@ enum Fdr {
     HighRate50,
     /// 50 Hz, exact values, radio height recorded.
     Exact50,
+    /// [`Fdr::Exact50`] on the truth of the 1 kHz single-rate reference
+    /// scheme (no integration error in the figure).
+    Exact50Reference,
 }
 
 type Cache = Mutex<HashMap<(String, Fdr, CrosswindProfile), Arc<OnceLock<LandingResult>>>>;
@@ -34,8 +37,13 @@ fn landing(surface: &str, fdr: Fdr, wind: CrosswindProfile) -> LandingResult {
         let ac = Aircraft::default_bizjet();
         let mut sc = Scenario::thesis(Surface::builtin(surface).unwrap());
         sc.landing.crosswind = wind;
+        let exact = matches!(fdr, Fdr::Exact50 | Fdr::Exact50Reference);
+        if fdr == Fdr::Exact50Reference {
+            sc.landing.step_rate_hz = 1000.0;
+            sc.landing.wheel_substeps = 1;
+        }
         let mut f = FdrConfig::high_rate(50.0);
-        if fdr == Fdr::Exact50 {
+        if exact {
             f.quantise = false;
             f.record_aero_height = true;
         }
@@ -45,7 +53,7 @@ fn landing(surface: &str, fdr: Fdr, wind: CrosswindProfile) -> LandingResult {
             keep_truth: true,
             ..RunOptions::default()
         };
-        if fdr == Fdr::Exact50 {
+        if exact {
             // Noise-free frames: the shortest window follows the dynamics
             // best (the default 1 s span is chosen for recorder noise).
             opts.estimator.filter_window_samples = 9;
@@ -186,12 +194,15 @@ fn estimator_at_50_hz_reproduces_the_full_braking_mu_within_1_percent() {
 /// lift during braking by a few percent (tests/truth_model.rs), so it
 /// over-estimates mu, by +0.06 / +0.28 / +0.79 % dry / wet / snow-ice
 /// (docs/simulator.md; an absolute error of 0.0003-0.0017 in mu, hence
-/// larger relative to a low mu). A one-sided band: the sign is the model
-/// gap's, the bound the documented figure with a quarter of margin.
+/// larger relative to a low mu). Measured on the 1 kHz single-rate
+/// reference truth: the default scheme's own error in the mean true mu
+/// (+0.09 % dry, docs/simulator.md "Step-size study") is larger than the
+/// dry model gap. A one-sided band: the sign is the model gap's, the bound
+/// the documented figure with a quarter of margin.
 #[test]
 fn estimator_with_exact_recording_overestimates_by_the_model_gap_only() {
     for (s, documented) in [("dry", 0.0006), ("wet", 0.0028), ("snow-ice", 0.0079)] {
-        let x = landing(s, Fdr::Exact50, CrosswindProfile::None).summary;
+        let x = landing(s, Fdr::Exact50Reference, CrosswindProfile::None).summary;
         let e = x.mu_est_error_full_braking;
         assert!(
             e > 0.0 && e < 1.25 * documented,

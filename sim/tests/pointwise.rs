@@ -236,13 +236,19 @@ fn per_gear_normal_loads_and_the_nose_share_follow_the_truth() {
 /// The estimator's external-aerodynamics path on a landing: fed the truth's
 /// own aerodynamic force and moment at each frame, it no longer carries its
 /// aircraft file's model gap (+0.28 % wet with the file), so the
-/// full-braking estimate is the truth to the filter's own error.
+/// full-braking estimate is the truth to the filter's own error. On the
+/// 1 kHz single-rate reference truth: the default scheme's own error in the
+/// mean true mu (+0.06 % wet, docs/simulator.md "Step-size study") is of
+/// the size of the figure checked.
 #[test]
 fn external_aero_from_the_truth_removes_the_model_gap() {
     let ac = Aircraft::default_bizjet();
-    let sc = scenario("wet");
+    let mut sc = scenario("wet");
+    sc.landing.step_rate_hz = 1000.0;
+    sc.landing.wheel_substeps = 1;
     let opts = options();
-    let r = landing("wet");
+    let reference = run_landing(&ac, &sc, &opts, |_| {}).unwrap();
+    let r = &reference;
     let mut cfg = estimator_config(&ac, &sc, &opts).unwrap();
     cfg.use_external_aero = true;
     let mut est = Estimator::new(ac.clone(), cfg).unwrap();

@@ -2,7 +2,7 @@
 //! landing overrides, and errors that name the file and the field.
 
 use runway_friction_sim::tyre::Surface;
-use runway_friction_sim::{CrosswindProfile, Scenario, SimError};
+use runway_friction_sim::{CrosswindProfile, RigidBodyIntegrator, Scenario, SimError};
 
 #[test]
 fn user_defined_surface_and_runway_are_read_in_si() {
@@ -34,8 +34,16 @@ brake_onset_s = 3.0
     assert_eq!(s.landing.crosswind, CrosswindProfile::Gusting);
     assert_eq!(s.landing.brake_onset_s, 3.0);
     // Unset landing fields keep the thesis's values.
-    assert_eq!(s.landing.step_rate_hz, 200.0);
-    assert_eq!(s.landing.wheel_substeps, 2);
+    assert_eq!(s.landing.step_rate_hz, 100.0);
+    assert_eq!(s.landing.wheel_substeps, 3);
+    assert_eq!(s.landing.rigid_body_integrator, RigidBodyIntegrator::Rk2);
+    // The rigid body's method by name.
+    let s = Scenario::from_toml_str("[landing]\nrigid_body_integrator = \"rk4\"\n", "c.toml", None).unwrap();
+    assert_eq!(s.landing.rigid_body_integrator, RigidBodyIntegrator::Rk4);
+    let e = Scenario::from_toml_str("[landing]\nrigid_body_integrator = \"euler\"\n", "d.toml", None)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("rigid_body_integrator") || e.contains("euler"), "{e}");
 }
 
 #[test]

@@ -11,15 +11,27 @@
 
 use estimator::Aircraft;
 use runway_friction_sim::tyre::Surface;
-use runway_friction_sim::{run_landing, RunOptions, Scenario, Summary};
+use runway_friction_sim::{run_landing, RigidBodyIntegrator, RunOptions, Scenario, Summary};
 
 /// The landing on `surface` with the rigid body at `rate_hz` and
 /// `substeps` wheel sub-steps (`None`: the default scheme).
 fn run_on(surface: Surface, scheme: Option<(f64, u32)>) -> Summary {
+    run_with(surface, scheme, None)
+}
+
+/// [`run_on`] with the multirate rigid body's method (`None`: the default).
+fn run_with(
+    surface: Surface,
+    scheme: Option<(f64, u32)>,
+    integrator: Option<RigidBodyIntegrator>,
+) -> Summary {
     let mut sc = Scenario::thesis(surface);
     if let Some((rate_hz, substeps)) = scheme {
         sc.landing.step_rate_hz = rate_hz;
         sc.landing.wheel_substeps = substeps;
+    }
+    if let Some(i) = integrator {
+        sc.landing.rigid_body_integrator = i;
     }
     let opts = RunOptions {
         keep_truth: false,
@@ -49,18 +61,42 @@ fn default_scheme_is_within_0_1_percent_of_the_1khz_reference() {
     }
 }
 
-/// The single-rate scheme's lower rate fails the criteria the multirate
-/// scheme meets at a lower rigid-body rate: what the sub-stepping buys.
+/// Single-rate RK4 at the default's rigid-body rate, 100 Hz, misses the
+/// mean true mu (+0.28 % on dry in the study) and the exact-recorder
+/// estimate (+0.15 %) that the multirate scheme meets at that rate: what
+/// the sub-stepping buys. (At 250 Hz single-rate RK4 now meets all three:
+/// its earlier +0.20 % Appendix-M estimate was the recorder sampling a
+/// step late, off the 8 Hz grid, which the recorder now interpolates.)
 #[test]
-fn single_rate_rk4_at_250_hz_misses_the_estimate_criterion() {
-    let (d, r) = (run(250.0), run(1000.0));
-    let e = (d.mu_est_mean_full_braking / r.mu_est_mean_full_braking - 1.0).abs();
-    assert!(e > 1e-3, "250 Hz single rate: estimated mean within {e}");
+fn single_rate_rk4_at_100_hz_misses_the_true_mu_criterion() {
+    let (d, r) = (run(100.0), run(1000.0));
+    let e = (d.mu_true_mean_full_braking / r.mu_true_mean_full_braking - 1.0).abs();
+    assert!(e > 1e-3, "100 Hz single rate: mean true mu within {e}");
 }
 
-fn within_0_1_percent(surface: &str, d: &Summary, r: &Summary) {
-    let rel = |a: f64, b: f64| (a / b - 1.0).abs();
-    for (what, a, b) in [
+/// The criteria can fail a multirate scheme too: the rigid body at 50 Hz
+/// (RK2, wheels at 300 Hz as in the default) misses the mean true mu
+/// (+0.15 % on dry in the study) while the default meets it.
+#[test]
+fn multirate_rk2_at_50_hz_misses_the_true_mu_criterion() {
+    let r = run(1000.0);
+    let coarse = run_with(Surface::dry(), Some((50.0, 6)), Some(RigidBodyIntegrator::Rk2));
+    let e = (coarse.mu_true_mean_full_braking / r.mu_true_mean_full_braking - 1.0).abs();
+    assert!(e > 1e-3, "50 Hz x 6 RK2: mean true mu within {e}");
+    let (what, worst) = worst_criterion(&run_on(Surface::dry(), None), &r);
+    assert!(worst < 1e-3, "default scheme, dry: {what} within {worst}");
+}
+
+/// The criterion furthest from the reference: (name, relative difference).
+fn worst_criterion(d: &Summary, r: &Summary) -> (&'static str, f64) {
+    criteria(d, r)
+        .into_iter()
+        .map(|(what, a, b)| (what, (a / b - 1.0).abs()))
+        .fold(("none", 0.0), |w, c| if c.1 > w.1 { c } else { w })
+}
+
+fn criteria(d: &Summary, r: &Summary) -> [(&'static str, f64, f64); 3] {
+    [
         ("stopping distance", d.stopping_distance_m, r.stopping_distance_m),
         (
             "mean true mu, full braking",
@@ -72,9 +108,13 @@ fn within_0_1_percent(surface: &str, d: &Summary, r: &Summary) {
             d.mu_est_mean_full_braking,
             r.mu_est_mean_full_braking,
         ),
-    ] {
+    ]
+}
+
+fn within_0_1_percent(surface: &str, d: &Summary, r: &Summary) {
+    for (what, a, b) in criteria(d, r) {
         assert!(
-            rel(a, b) < 1e-3,
+            (a / b - 1.0).abs() < 1e-3,
             "{surface}, {} Hz x {}: {what}: {a} vs {b} at 1 kHz",
             d.step_rate_hz,
             d.wheel_substeps

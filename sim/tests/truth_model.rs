@@ -14,8 +14,11 @@ use estimator::{Aircraft, Body, EulerAngles, Runway, Vec3, G0_MPS2};
 use runway_friction_sim::tyre::Surface;
 use runway_friction_sim::{run_landing, FdrConfig, LandingResult, RunOptions, Scenario, TruthSample};
 
-/// Exact 50 Hz recording with the radio height: the estimator's only
-/// error source left is its model of the aircraft (and its filter).
+/// Exact 50 Hz recording with the radio height on the 1 kHz single-rate
+/// reference truth: the estimator's only error source left is its model of
+/// the aircraft (and its filter). (The default scheme's own error in the
+/// mean true mu, +0.09 % dry, docs/simulator.md "Step-size study", is of
+/// the size of the dry model gap this file predicts.)
 fn exact_landing(surface: &str) -> LandingResult {
     let mut fdr = FdrConfig::high_rate(50.0);
     fdr.quantise = false;
@@ -30,7 +33,9 @@ fn exact_landing(surface: &str) -> LandingResult {
     // dynamics best, so what remains is the model error this file measures
     // (the default 1 s span is chosen for recorder noise, docs/estimator.md).
     opts.estimator.filter_window_samples = 9;
-    let sc = Scenario::thesis(Surface::builtin(surface).unwrap());
+    let mut sc = Scenario::thesis(Surface::builtin(surface).unwrap());
+    sc.landing.step_rate_hz = 1000.0;
+    sc.landing.wheel_substeps = 1;
     run_landing(&Aircraft::default_bizjet(), &sc, &opts, |_| {}).unwrap()
 }
 
