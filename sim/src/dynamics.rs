@@ -41,8 +41,8 @@ use crate::antiskid::{Antiskid, AntiskidInputs};
 use crate::autopilot::{ApInputs, Autopilot};
 pub use crate::gear::GearTruth;
 use crate::gear::{
-    kinematic_slip, tan_slip_angle, tyre_curve_speed_mps, BodyState, GearLeg, LegInputs, LegKinematics,
-    AIRBORNE_SLIP_RELAXATION_S,
+    kinematic_slip, speed_mps, tan_slip_angle, tyre_curve_speed_mps, BodyState, GearLeg, LegInputs,
+    LegKinematics, AIRBORNE_SLIP_RELAXATION_S,
 };
 use crate::rigid_body::{quaternion_rate, MassModel};
 use crate::scenario::{LandingConfig, RigidBodyIntegrator, Scenario};
@@ -515,12 +515,13 @@ impl Simulator {
     /// The truth (and the derivative) at the current state and controls.
     fn refresh_truth(&mut self) {
         let mut start = StepStart::default();
-        let (dx, truth) = self.evaluate_with(
+        let mut truth = TruthSample::default();
+        let dx = self.evaluate_with(
             self.time_s(),
             &self.x,
             &self.controls,
             TyreForces::Instantaneous,
-            true,
+            Some(&mut truth),
             Some(&mut start),
         );
         self.dx_truth = dx;
@@ -546,9 +547,9 @@ impl Simulator {
     /// step rate; the actuators and engines advance by `dt_actuators` (0
     /// when only reading the initial positions).
     fn update_controls(&mut self, dt_actuators: f64, antiskid: bool) {
-        let lc = self.scenario.landing.clone();
+        let lc = &self.scenario.landing;
         let t = self.time_s();
-        let tr = self.truth;
+        let tr = &self.truth;
         if self.touchdown_time_s.is_none() && self.step_index > 0 && tr.weight_on_wheels {
             self.touchdown_time_s = Some(t);
         }
@@ -721,9 +722,10 @@ impl Simulator {
         x: &StateVec,
         u: &Controls,
         tyres: TyreForces,
-        full: bool,
+        truth_out: Option<&mut TruthSample>,
         mut record: Option<&mut StepStart>,
-    ) -> (StateVec, TruthSample) {
+    ) -> StateVec {
+        let full = truth_out.is_some();
         let ac = &self.aircraft;
         let lc = &self.scenario.landing;
         let q = quat_components(x);
@@ -734,11 +736,7 @@ impl Simulator {
         let body = Self::body_state(x, &c);
 
         let mut dx = [0.0; NX];
-        let mut truth = TruthSample {
-            time_s: t,
-            mass_kg: ac.mass.mass_kg,
-            ..TruthSample::default()
-        };
+        let mut gear_truth = [GearTruth::default(); N_GEAR];
         let mut tyre_f_b = Vec3::<Body>::zero();
         let mut tyre_m_b = Vec3::<Body>::zero();
         match tyres {
@@ -751,6 +749,7 @@ impl Simulator {
                     // (`CombinedCurve::new`).
                     let out = leg.evaluate_validated(
                         &self.scenario.runway.surface,
+                        &self.curves[i],
                         &body,
                         &LegInputs {
                             wheel_speed_radps: x[WHEEL + i],
@@ -767,11 +766,13 @@ impl Simulator {
                     }
                     dx[WHEEL + i] = out.wheel_acceleration_radps2;
                     dx[SLIP + i] = out.tyre_slip_rate_per_s;
-                    truth.gear[i] = GearTruth {
-                        brake_command: self.brake_command[i],
-                        antiskid_active: i != NOSE && self.antiskid_active[i - 1],
-                        ..out.truth
-                    };
+                    if full {
+                        gear_truth[i] = GearTruth {
+                            brake_command: self.brake_command[i],
+                            antiskid_active: i != NOSE && self.antiskid_active[i - 1],
+                            ..out.truth
+                        };
+                    }
                 }
             }
             TyreForces::Held(coefficients, _, known, _) => {
@@ -858,10 +859,16 @@ impl Simulator {
         dx[QUAT..QUAT + 4].copy_from_slice(&quaternion_rate(q, omega));
         put3(&mut dx, RATES, self.mass.angular_acceleration(omega, m_b));
 
-        if !full {
-            return (dx, truth);
-        }
+        let Some(truth) = truth_out else {
+            return dx;
+        };
         // Truth outputs.
+        *truth = TruthSample {
+            time_s: t,
+            mass_kg: ac.mass.mass_kg,
+            gear: gear_truth,
+            ..TruthSample::default()
+        };
         let qn = quat(x);
         let c_rb: Rotation<Body, Runway> = Rotation::from_matrix_unchecked(qn.to_rotation_matrix());
         let c_nb = self.c_ned_runway.after(&c_rb);
@@ -873,7 +880,7 @@ impl Simulator {
         truth.attitude_runway = EulerAngles::new(r_rw, p_rw, y_rw);
         truth.attitude_ned = EulerAngles::new(r_ned, p_ned, y_ned);
         truth.body_rates_radps = omega;
-        truth.ground_speed_mps = vel.x().hypot(vel.y());
+        truth.ground_speed_mps = speed_mps(vel.x(), vel.y());
         truth.true_airspeed_mps = ad.true_airspeed_mps;
         truth.alpha_rad = ad.alpha_rad;
         truth.beta_rad = ad.beta_rad;
@@ -914,7 +921,7 @@ impl Simulator {
         truth.full_braking = self.pilot_brake > 0.0 && self.antiskid_active.iter().any(|a| *a);
         truth.weight_on_wheels = truth.gear[LEFT].strut_compression_m > WOW_COMPRESSION_M
             || truth.gear[RIGHT].strut_compression_m > WOW_COMPRESSION_M;
-        (dx, truth)
+        dx
     }
 
     /// Advance one step (single-rate RK4, or the multirate scheme when the
@@ -972,10 +979,10 @@ impl Simulator {
             o
         };
         let f = TyreForces::Instantaneous;
-        let (k1, _) = self.evaluate_with(t, &x0, &u, f, false, None);
-        let (k2, _) = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k1, 0.5 * h), &u, f, false, None);
-        let (k3, _) = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k2, 0.5 * h), &u, f, false, None);
-        let (k4, _) = self.evaluate_with(t + h, &axpy(&x0, &k3, h), &u, f, false, None);
+        let k1 = self.evaluate_with(t, &x0, &u, f, None, None);
+        let k2 = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k1, 0.5 * h), &u, f, None, None);
+        let k3 = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k2, 0.5 * h), &u, f, None, None);
+        let k4 = self.evaluate_with(t + h, &axpy(&x0, &k3, h), &u, f, None, None);
         let mut x = x0;
         for i in 0..NX {
             x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
@@ -1023,15 +1030,15 @@ impl Simulator {
             kin0[NOSE] = self.gear[NOSE].kinematics(&Self::body_state(&x0, &c), steering);
         }
         let kin1 = self.leg_kinematics(&xp, steering);
-        let gs0 = x0[VEL].hypot(x0[VEL + 1]);
-        let gs1 = xp[VEL].hypot(xp[VEL + 1]);
+        let gs0 = speed_mps(x0[VEL], x0[VEL + 1]);
+        let gs1 = speed_mps(xp[VEL], xp[VEL + 1]);
         let surface = &self.scenario.runway.surface;
         let rolling = |k: &LegKinematics, i: usize| {
             if k.normal_load_n > 0.0 {
                 tyre::rolling_resistance_validated(
                     surface,
                     &self.gear[i].tyre,
-                    k.vx_mps.hypot(k.vy_mps),
+                    speed_mps(k.vx_mps, k.vy_mps),
                     k.normal_load_n,
                 )
                 .map(|r| r.total())
@@ -1106,47 +1113,47 @@ impl Simulator {
         // The first stage is at the step's start, whose leg kinematics
         // (under the same steering) the sub-steps interpolated from.
         let first = TyreForces::Held(&mean, air, Some(&kin0), self.step_start.aero_under(&u));
-        let (k1, _) = self.evaluate_with(t, &x0, &u, first, false, None);
+        let k1 = self.evaluate_with(t, &x0, &u, first, None, None);
         let mut x = x0;
         match self.scenario.landing.rigid_body_integrator {
             RigidBodyIntegrator::Rk4 => {
-                let (k2, _) = self.evaluate_with(
+                let k2 = self.evaluate_with(
                     t + 0.5 * big_h,
                     &axpy(&x0, &k1, 0.5 * big_h),
                     &u,
                     held,
-                    false,
+                    None,
                     None,
                 );
-                let (k3, _) = self.evaluate_with(
+                let k3 = self.evaluate_with(
                     t + 0.5 * big_h,
                     &axpy(&x0, &k2, 0.5 * big_h),
                     &u,
                     held,
-                    false,
+                    None,
                     None,
                 );
-                let (k4, _) = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), &u, held, false, None);
+                let k4 = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), &u, held, None, None);
                 for i in 0..WHEEL {
                     x[i] += big_h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
                 }
             }
             RigidBodyIntegrator::Rk3 => {
                 // Ralston's third-order method (nodes 0, 1/2, 3/4).
-                let (k2, _) = self.evaluate_with(
+                let k2 = self.evaluate_with(
                     t + 0.5 * big_h,
                     &axpy(&x0, &k1, 0.5 * big_h),
                     &u,
                     held,
-                    false,
+                    None,
                     None,
                 );
-                let (k3, _) = self.evaluate_with(
+                let k3 = self.evaluate_with(
                     t + 0.75 * big_h,
                     &axpy(&x0, &k2, 0.75 * big_h),
                     &u,
                     held,
-                    false,
+                    None,
                     None,
                 );
                 for i in 0..WHEEL {
@@ -1156,8 +1163,8 @@ impl Simulator {
             RigidBodyIntegrator::Rk2 => {
                 // Ralston's second-order method (nodes 0, 2/3).
                 let c2 = 2.0 / 3.0;
-                let (k2, _) =
-                    self.evaluate_with(t + c2 * big_h, &axpy(&x0, &k1, c2 * big_h), &u, held, false, None);
+                let k2 =
+                    self.evaluate_with(t + c2 * big_h, &axpy(&x0, &k1, c2 * big_h), &u, held, None, None);
                 for i in 0..WHEEL {
                     x[i] += big_h * (0.25 * k1[i] + 0.75 * k2[i]);
                 }

@@ -178,7 +178,10 @@ impl GearLeg {
             (delta.cos(), delta.sin())
         };
         let fwd_r = *c * Vec3::<Body>::new(cos_d, sin_d, 0.0);
-        let h = fwd_r.x().hypot(fwd_r.y()).max(MIN_HEADING_NORM);
+        // Unit-vector components: no overflow for `hypot` to guard.
+        let h = (fwd_r.x() * fwd_r.x() + fwd_r.y() * fwd_r.y())
+            .sqrt()
+            .max(MIN_HEADING_NORM);
         let e_f = Vec3::<Runway>::new(fwd_r.x() / h, fwd_r.y() / h, 0.0);
         let e_l = Vec3::<Runway>::new(-e_f.y(), e_f.x(), 0.0);
         let vx = st.contact_velocity_runway_mps.dot(&e_f);
@@ -213,19 +216,29 @@ impl GearLeg {
 
     /// Forces, moments, wheel and slip rates and the truth of this leg.
     pub fn evaluate(&self, surface: &Surface, b: &BodyState, u: &LegInputs) -> LegOutputs {
-        self.evaluate_impl::<true>(surface, b, u)
+        self.evaluate_impl(surface, None, b, u)
     }
 
     /// [`Self::evaluate`] on a surface the caller has validated together
     /// with this leg's tyre (the simulator, once at construction): the
     /// same model without re-validating both on every call.
-    pub(crate) fn evaluate_validated(&self, surface: &Surface, b: &BodyState, u: &LegInputs) -> LegOutputs {
-        self.evaluate_impl::<false>(surface, b, u)
-    }
-
-    fn evaluate_impl<const CHECKED: bool>(
+    /// `curve` is this leg's tyre on `surface` ([`tyre::CombinedCurve::new`]
+    /// validated both).
+    pub(crate) fn evaluate_validated(
         &self,
         surface: &Surface,
+        curve: &tyre::CombinedCurve,
+        b: &BodyState,
+        u: &LegInputs,
+    ) -> LegOutputs {
+        self.evaluate_impl(surface, Some(curve), b, u)
+    }
+
+    /// With `curve`, the surface and tyre are taken as validated.
+    fn evaluate_impl(
+        &self,
+        surface: &Surface,
+        curve: Option<&tyre::CombinedCurve>,
         b: &BodyState,
         u: &LegInputs,
     ) -> LegOutputs {
@@ -233,7 +246,7 @@ impl GearLeg {
         let k = self.kinematics(b, u.steering_rad);
         let n = k.normal_load_n;
         let (vx, vy) = (k.vx_mps, k.vy_mps);
-        let speed = vx.hypot(vy);
+        let speed = speed_mps(vx, vy);
         let omega_w = u.wheel_speed_radps;
         let slip = u.tyre_slip.clamp(-1.0, 1.0);
         let alpha = slip_angle_rad(vx, vy);
@@ -243,19 +256,20 @@ impl GearLeg {
             // transient slip is the tread deflection over sigma, so the
             // slip curve is evaluated at a small floor speed instead.
             let v_curve = speed.max(TYRE_CURVE_MIN_SPEED_MPS);
-            let cf = if CHECKED {
-                tyre::combined_coefficients(surface, slip.abs(), alpha, v_curve, n, &self.tyre)
-            } else {
-                tyre::combined_coefficients_validated(surface, slip.abs(), alpha, v_curve, n, &self.tyre)
-            }
-            .unwrap_or(tyre::CombinedFriction {
-                longitudinal: 0.0,
-                lateral: 0.0,
-            });
-            let rr = if CHECKED {
-                tyre::rolling_resistance(surface, &self.tyre, speed, n)
-            } else {
-                tyre::rolling_resistance_validated(surface, &self.tyre, speed, n)
+            let cf = match curve {
+                None => tyre::combined_coefficients(surface, slip.abs(), alpha, v_curve, n, &self.tyre)
+                    .unwrap_or(tyre::CombinedFriction {
+                        longitudinal: 0.0,
+                        lateral: 0.0,
+                    }),
+                // The same model on the validated curve (its inputs are in
+                // range by construction: slip in [0, 1], the slip angle's
+                // tangent clamped, the speed floored).
+                Some(curve) => curve.coefficients(slip.abs(), tan_slip_angle(vx, vy), v_curve),
+            };
+            let rr = match curve {
+                None => tyre::rolling_resistance(surface, &self.tyre, speed, n),
+                Some(_) => tyre::rolling_resistance_validated(surface, &self.tyre, speed, n),
             }
             .map(|r| r.total())
             .unwrap_or(0.0);
@@ -359,7 +373,13 @@ pub fn tan_slip_angle(vx_mps: f64, vy_mps: f64) -> f64 {
     (vy_mps / vx_mps.abs().max(SLIP_ANGLE_MIN_SPEED_MPS)).clamp(-max, max)
 }
 
+/// Magnitude of a ground velocity (m/s: no overflow for `hypot` to guard,
+/// and `sqrt` is the cheaper in the simulator's inner loop).
+pub fn speed_mps(vx_mps: f64, vy_mps: f64) -> f64 {
+    (vx_mps * vx_mps + vy_mps * vy_mps).sqrt()
+}
+
 /// Speed passed to the slip curve (see [`TYRE_CURVE_MIN_SPEED_MPS`]).
 pub fn tyre_curve_speed_mps(vx_mps: f64, vy_mps: f64) -> f64 {
-    vx_mps.hypot(vy_mps).max(TYRE_CURVE_MIN_SPEED_MPS)
+    speed_mps(vx_mps, vy_mps).max(TYRE_CURVE_MIN_SPEED_MPS)
 }

@@ -245,14 +245,13 @@ pub fn run_landing_with(
         }
         Ok(())
     };
-    let t0 = *sim.truth();
-    handle(&t0, &sim)?;
+    handle(sim.truth(), &sim)?;
     while !sim.finished() {
-        let t = *sim.step();
-        handle(&t, &sim)?;
+        sim.step();
+        handle(sim.truth(), &sim)?;
         k += 1;
         if k.is_multiple_of(steps_per_s) {
-            progress(&t);
+            progress(sim.truth());
         }
     }
     est.finish().map_err(SimError::EstimatorStep)?;

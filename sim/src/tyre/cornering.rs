@@ -79,20 +79,6 @@ pub fn combined_coefficients(
     combined_impl::<true>(surface, slip_ratio, slip_angle_rad, speed_mps, load_n, tyre)
 }
 
-/// [`combined_coefficients`] for a surface and tyre the caller has already
-/// validated (the simulator checks both once, at construction): the same
-/// formulas and input checks, without re-validating the parameter sets.
-pub(crate) fn combined_coefficients_validated(
-    surface: &Surface,
-    slip_ratio: f64,
-    slip_angle_rad: f64,
-    speed_mps: f64,
-    load_n: f64,
-    tyre: &Tyre,
-) -> Result<CombinedFriction, InvalidParameter> {
-    combined_impl::<false>(surface, slip_ratio, slip_angle_rad, speed_mps, load_n, tyre)
-}
-
 /// The combined model; `CHECKED` re-validates the surface and the tyre
 /// (in the braking model, so the errors come in the same order).
 fn combined_impl<const CHECKED: bool>(
@@ -205,6 +191,29 @@ impl CombinedCurve {
         }
     }
 
+    /// Coefficients alone (the simulator's truth at each step): the same
+    /// inputs and formulas as [`Self::coefficients_with_slope`], without the
+    /// slope.
+    pub fn coefficients(&self, slip_ratio: f64, tan_slip_angle: f64, speed_mps: f64) -> CombinedFriction {
+        let rx = slip_ratio / REFERENCE_PEAK_SLIP;
+        let ry = tan_slip_angle * self.inv_tan_peak;
+        let r = (rx * rx + ry * ry).sqrt();
+        if r == 0.0 {
+            return CombinedFriction {
+                longitudinal: 0.0,
+                lateral: 0.0,
+            };
+        }
+        let mu = self.scale
+            * self
+                .curve
+                .normalised((r * REFERENCE_PEAK_SLIP).min(1.0), speed_mps);
+        CombinedFriction {
+            longitudinal: mu * rx / r,
+            lateral: mu * ry / r,
+        }
+    }
+
     /// Coefficients at slip ratio `slip_ratio` (0..1), the tangent of the
     /// slip angle (within [`MAX_SLIP_ANGLE_RAD`]) and speed (at or above
     /// the static speed; below it the caller uses [`combined_coefficients`]).
@@ -216,7 +225,8 @@ impl CombinedCurve {
     ) -> CombinedWithSlope {
         let rx = slip_ratio / REFERENCE_PEAK_SLIP;
         let ry = tan_slip_angle * self.inv_tan_peak;
-        let r = rx.hypot(ry);
+        // The components are coefficients of order one: no overflow for `hypot` to guard.
+        let r = (rx * rx + ry * ry).sqrt();
         if r == 0.0 {
             let (_, df) = self.normalised_with_slope(0.0, speed_mps);
             return CombinedWithSlope {
@@ -260,6 +270,11 @@ mod fast_path_tests {
                         for &s in &[0.0, 0.02, 0.1, 0.25, 0.5, 0.9] {
                             let f = fast.coefficients_with_slope(s, f64::tan(a), v);
                             let r = combined_coefficients(&surface, s, a, v, 1e4, &tyre).unwrap();
+                            let plain = fast.coefficients(s, f64::tan(a), v);
+                            // Same formulas, grouped as the public function groups them.
+                            assert!((plain.longitudinal - f.longitudinal).abs() < 1e-15, "{s} {a} {v}");
+                            assert!((plain.lateral - f.lateral).abs() < 1e-15, "{s} {a} {v}");
+                            assert!((plain.longitudinal - r.longitudinal).abs() < 1e-12, "{s} {a} {v}");
                             assert!((f.longitudinal - r.longitudinal).abs() < 1e-12, "{s} {a} {v}");
                             assert!((f.lateral - r.lateral).abs() < 1e-12, "{s} {a} {v}");
                             let h = 1e-6;

@@ -27,7 +27,6 @@ pub mod rolling;
 pub mod surface;
 
 pub use braking::{braking_coefficient, BrakingFriction, BrakingRegime};
-pub(crate) use cornering::combined_coefficients_validated;
 pub use cornering::{
     combined_coefficients, lateral_coefficient, CombinedCurve, CombinedFriction, CombinedWithSlope,
 };
