@@ -1079,7 +1079,8 @@ impl Simulator {
             }
             // The wheels, on the kinematics at the sub-step's midpoint.
             let fm = (j as f64 + 0.5) / n_sub as f64;
-            for i in 0..N_GEAR {
+            // The main wheels; the unbraked nose wheel after the loop.
+            for i in LEFT..=RIGHT {
                 let (w1, s1, mu_x, mu_y) = self.wheel_substep(
                     i,
                     h,
@@ -1097,6 +1098,23 @@ impl Simulator {
                 mean[i].1 += mu_y / n_sub as f64;
             }
         }
+        // The nose wheel has no brake and no antiskid sampling its slip:
+        // one implicit update over the whole step on the kinematics at its
+        // midpoint (A-stable, and split where the slip moves fast, as at
+        // the nose gear's touchdown), its coefficients held over the step.
+        let (w1, s1, mu_x, mu_y) = self.wheel_substep(
+            NOSE,
+            big_h,
+            lerp(kin0[NOSE].normal_load_n, kin1[NOSE].normal_load_n, 0.5),
+            lerp(kin0[NOSE].vx_mps, kin1[NOSE].vx_mps, 0.5),
+            lerp(kin0[NOSE].vy_mps, kin1[NOSE].vy_mps, 0.5),
+            lerp(rr0[NOSE], rr1[NOSE], 0.5),
+            self.controls.brake_torque_n_m[NOSE],
+            omega[NOSE],
+            slip[NOSE],
+        );
+        (omega[NOSE], slip[NOSE]) = (w1, s1);
+        mean[NOSE] = (mu_x, mu_y);
         let u = self.controls;
         // The atmosphere at the CG's height at the step's start.
         let air = self
