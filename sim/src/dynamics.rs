@@ -229,7 +229,7 @@ struct Controls {
     thrust_force_body_n: Vec3<Body>,
     thrust_moment_body_n_m: Vec3<Body>,
     /// The aerodynamic table terms at the landing's flap setting and the
-    /// held spoiler position.
+    /// held spoiler position (always `SurfaceTerms::at(flap, spoiler_fraction)`).
     aero_surface_terms: SurfaceTerms,
 }
 
@@ -582,9 +582,13 @@ impl Simulator {
         let spoiler_cmd = if td.is_some() { 1.0 } else { 0.0 };
         self.spoilers
             .update(spoiler_cmd, self.aircraft.spoilers.deploy_time_s, dt_actuators);
-        self.controls.spoiler_fraction = self.spoilers.position;
-        self.controls.aero_surface_terms =
-            SurfaceTerms::at(&self.aircraft.aero, lc.flap_rad, self.controls.spoiler_fraction);
+        // The flap and spoiler table terms, looked up again only when the
+        // spoilers have moved (the flap is the landing's, fixed).
+        if self.spoilers.position.to_bits() != self.controls.spoiler_fraction.to_bits() {
+            self.controls.spoiler_fraction = self.spoilers.position;
+            self.controls.aero_surface_terms =
+                SurfaceTerms::at(&self.aircraft.aero, lc.flap_rad, self.controls.spoiler_fraction);
+        }
         // Engines: idle, or reverse selected `reverse_delay_s` after
         // touchdown; the throttle advances to reverse power once the doors
         // are nearly open (the reverser interlock) and returns to idle below

@@ -94,7 +94,7 @@ pub(crate) fn rolling_resistance_validated(
     let main = Tyre::MAIN_GEAR;
     let size_ratio = (main.width_m * main.diameter_m) / (tyre.width_m * tyre.diameter_m);
     let carcass = (CARCASS_K0_PER_CBRT_N + CARCASS_K1_PER_CBRT_N_PER_MPS * speed_mps)
-        * (load_n * size_ratio).cbrt()
+        * cube_root(load_n * size_ratio)
         * (ATMOSPHERIC_PRESSURE_PA / tyre.inflation_pressure_pa);
 
     // A layer deeper than the tyre radius would submerge the axle: cap it.
@@ -111,4 +111,46 @@ pub(crate) fn rolling_resistance_validated(
         0.0
     };
     Ok(RollingResistance { carcass, contaminant })
+}
+
+/// Cube root of a positive finite `x` to within 2 ulp of `f64::cbrt`, in a
+/// fraction of its instructions (the simulator evaluates the carcass term
+/// several times per step): an exponent-third first guess from the bit
+/// pattern (within 4 %), then three Halley steps (cubic convergence:
+/// 4e-2, 1e-5, 1e-15, then rounding). Zero, subnormal and non-finite inputs go to
+/// `f64::cbrt`.
+fn cube_root(x: f64) -> f64 {
+    if !(x.is_finite() && x > f64::MIN_POSITIVE) {
+        return x.cbrt();
+    }
+    // Divide the biased exponent (and mantissa bits) by three.
+    const THIRD_OF_BIAS: u64 = 0x2A9F_7893_782D_A1CE;
+    let mut y = f64::from_bits(x.to_bits() / 3 + THIRD_OF_BIAS);
+    for _ in 0..3 {
+        let y3 = y * y * y;
+        y *= (y3 + 2.0 * x) / (2.0 * y3 + x);
+    }
+    y
+}
+
+#[cfg(test)]
+mod cube_root_tests {
+    use super::cube_root;
+
+    /// Within 2 ulp of the correctly rounded root over the loads the model
+    /// sees and far beyond (1e-6 N to 1e12 N), cubes included.
+    #[test]
+    fn cube_root_matches_cbrt_to_two_ulp() {
+        let mut x = 1e-6_f64;
+        while x < 1e12 {
+            let (a, b) = (cube_root(x), x.cbrt());
+            assert!((a - b).abs() <= 2.0 * f64::EPSILON * b, "{x}: {a} vs {b}");
+            x *= 1.013;
+        }
+        for k in 1..200 {
+            let c = f64::from(k);
+            assert!((cube_root(c * c * c) - c).abs() <= 2.0 * f64::EPSILON * c, "{c}");
+        }
+        assert_eq!(cube_root(0.0), 0.0);
+    }
 }
