@@ -266,6 +266,9 @@ pub struct Simulator {
     dx_truth: StateVec,
     /// The truth evaluation's kinematics and aerodynamics at the current state.
     step_start: StepStart,
+    /// Per engine: thrust direction and position from the CG (body axes)
+    /// and the spool lag's factor over one step.
+    engine_constants: Vec<(Vec3<Body>, Vec3<Body>, f64)>,
     /// Wheel and antiskid sub-steps per rigid-body step (1: single-rate RK4).
     wheel_substeps: usize,
     /// Each leg's tyre model with its inputs validated (multirate wheels).
@@ -456,6 +459,7 @@ impl Simulator {
             truth: TruthSample::default(),
             dx_truth: [0.0; NX],
             step_start: StepStart::default(),
+            engine_constants: Vec::new(),
             wheel_substeps,
             curves,
             touchdown_crossing: None,
@@ -468,6 +472,16 @@ impl Simulator {
             sim.controls.surfaces.elevator_rad = trim.elevator_rad;
         }
         sim.aero_reference = sim.aircraft.aero_reference_from_cg();
+        sim.engine_constants = (0..sim.aircraft.engines.len())
+            .map(|i| {
+                let e = &sim.aircraft.engines[i];
+                (
+                    Vec3::<Body>::from_array(e.direction()),
+                    sim.aircraft.engine_position_from_cg(i),
+                    EngineState::spool_factor(e, dt),
+                )
+            })
+            .collect();
         sim.controls.aero_surface_terms = SurfaceTerms::at(
             &sim.aircraft.aero,
             sim.scenario.landing.flap_rad,
@@ -638,6 +652,7 @@ impl Simulator {
             None => 0.0,
         };
         let mut thrust = [0.0; MAX_ENGINES];
+        let mut lapse_memo: Option<(u64, f64)> = None;
         let (mut f_t, mut m_t) = (Vec3::<Body>::zero(), Vec3::<Body>::zero());
         for (i, e) in self.aircraft.engines.iter().enumerate() {
             let st = &mut self.engines[i];
@@ -651,12 +666,25 @@ impl Simulator {
             } else {
                 ap_throttle
             };
-            st.update(e, throttle, reverse_selected, dt_actuators);
+            let (direction, position, spool_factor) = &self.engine_constants[i];
+            let k = if dt_actuators == self.dt {
+                *spool_factor
+            } else {
+                EngineState::spool_factor(e, dt_actuators)
+            };
+            st.update_with_spool_factor(e, throttle, reverse_selected, dt_actuators, k);
             if lc.thrust_enabled {
-                thrust[i] = st.net_thrust_n(e, tr.mach, density_ratio);
-                let f = Vec3::<Body>::from_array(e.direction()) * thrust[i];
+                // Engines of one exponent share the density lapse.
+                let exponent = e.density_exponent.to_bits();
+                let lapse = match lapse_memo {
+                    Some((x, l)) if x == exponent => l,
+                    _ => e.density_lapse(density_ratio),
+                };
+                lapse_memo = Some((exponent, lapse));
+                thrust[i] = st.net_thrust_with_density_lapse(e, tr.mach, lapse);
+                let f = *direction * thrust[i];
                 f_t += f;
-                m_t += self.aircraft.engine_position_from_cg(i).cross(&f);
+                m_t += position.cross(&f);
             }
         }
         self.controls.net_thrust_n = thrust;

@@ -50,9 +50,20 @@ impl EngineSpec {
 
     /// Forward net thrust at spool state `spool` (0..1), Mach and density ratio.
     pub fn forward_thrust_n(&self, spool: f64, mach: f64, density_ratio: f64) -> f64 {
+        self.forward_thrust_with_density_lapse(spool, mach, self.density_lapse(density_ratio))
+    }
+
+    /// The density part of the thrust lapse, `sigma^n` (the same for
+    /// engines of the same exponent at the same density).
+    pub fn density_lapse(&self, density_ratio: f64) -> f64 {
+        density_ratio.max(0.0).powf(self.density_exponent)
+    }
+
+    /// [`Self::forward_thrust_n`] with [`Self::density_lapse`] evaluated already.
+    pub fn forward_thrust_with_density_lapse(&self, spool: f64, mach: f64, density_lapse: f64) -> f64 {
         let idle = self.idle_thrust_n * self.idle_lapse_mach.eval(mach);
         let max = self.max_thrust_n * self.max_lapse_mach.eval(mach);
-        density_ratio.max(0.0).powf(self.density_exponent) * (idle + spool.clamp(0.0, 1.0) * (max - idle))
+        density_lapse * (idle + spool.clamp(0.0, 1.0) * (max - idle))
     }
 
     /// Unit thrust direction in body axes.
@@ -94,7 +105,24 @@ impl EngineState {
     /// open (`reverse`). The exact solution of the first-order lag over the
     /// step, so any step size is stable.
     pub fn update(&mut self, spec: &EngineSpec, throttle: f64, reverse: bool, dt: f64) {
-        let k = 1.0 - (-dt / spec.spool_time_constant_s).exp();
+        self.update_with_spool_factor(spec, throttle, reverse, dt, Self::spool_factor(spec, dt));
+    }
+
+    /// The spool lag's step factor `1 - exp(-dt / tau)`.
+    pub fn spool_factor(spec: &EngineSpec, dt: f64) -> f64 {
+        1.0 - (-dt / spec.spool_time_constant_s).exp()
+    }
+
+    /// [`Self::update`] with [`Self::spool_factor`] evaluated already (a
+    /// fixed-step caller computes it once).
+    pub fn update_with_spool_factor(
+        &mut self,
+        spec: &EngineSpec,
+        throttle: f64,
+        reverse: bool,
+        dt: f64,
+        k: f64,
+    ) {
         self.spool += k * (throttle.clamp(0.0, 1.0) - self.spool);
         let doors = if reverse && spec.has_reverser() { 1.0 } else { 0.0 };
         self.reverser.update(doors, spec.reverser_transit_s, dt);
@@ -102,7 +130,12 @@ impl EngineState {
 
     /// Net thrust along the thrust line (negative in reverse).
     pub fn net_thrust_n(&self, spec: &EngineSpec, mach: f64, density_ratio: f64) -> f64 {
-        let fwd = spec.forward_thrust_n(self.spool, mach, density_ratio);
+        self.net_thrust_with_density_lapse(spec, mach, spec.density_lapse(density_ratio))
+    }
+
+    /// [`Self::net_thrust_n`] with [`EngineSpec::density_lapse`] evaluated already.
+    pub fn net_thrust_with_density_lapse(&self, spec: &EngineSpec, mach: f64, density_lapse: f64) -> f64 {
+        let fwd = spec.forward_thrust_with_density_lapse(self.spool, mach, density_lapse);
         let d = self.reverser.position;
         fwd * ((1.0 - d) - d * spec.reverse_efficiency)
     }
