@@ -393,6 +393,8 @@ pub struct FdrRecorder {
     /// The previous truth sample (the sampling instants between it and the
     /// current one are interpolated).
     prev: Option<TruthSample>,
+    /// The earliest of `next_sample_s` (no parameter is due before it).
+    next_instant_s: f64,
 }
 
 /// Tolerance of the sampling instants against the truth's time stamps.
@@ -423,6 +425,7 @@ impl FdrRecorder {
             n_engines: aircraft.engines.len(),
             held_height_m: 0.0,
             prev: None,
+            next_instant_s: 0.0,
         })
     }
 
@@ -513,6 +516,9 @@ impl FdrRecorder {
     /// Sample every parameter whose next instant is at or before `limit_s`
     /// (at most this truth sample's time).
     fn sample_due(&mut self, t: &TruthSample, limit_s: f64) {
+        if limit_s + SAMPLE_TIME_EPS_S < self.next_instant_s {
+            return;
+        }
         for ch in 0..N_CHANNELS {
             let instant = self.next_sample_s[ch];
             if limit_s + SAMPLE_TIME_EPS_S < instant {
@@ -567,6 +573,7 @@ impl FdrRecorder {
             let k = ((t.time_s + SAMPLE_TIME_EPS_S) / spec.interval_s).floor() + 1.0;
             self.next_sample_s[ch] = k * spec.interval_s;
         }
+        self.next_instant_s = self.next_sample_s.iter().copied().fold(f64::INFINITY, f64::min);
     }
 
     fn frame(&self, time_s: f64) -> FdrFrame {
