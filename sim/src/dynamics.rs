@@ -103,6 +103,8 @@ struct StepStart {
     aero: AeroForces,
     spoiler_fraction: f64,
     surfaces: Surfaces,
+    /// The atmosphere at the CG.
+    air: crate::truth::AirState,
 }
 
 impl StepStart {
@@ -874,6 +876,7 @@ impl Simulator {
             }
         };
         if let Some(r) = record.as_deref_mut() {
+            r.air = ad.air;
             r.aero = aero;
             r.spoiler_fraction = u.spoiler_fraction;
             r.surfaces = u.surfaces;
@@ -919,7 +922,10 @@ impl Simulator {
         truth.wind_runway_mps = wind;
         truth.cg_height_m = -pos.z();
         truth.aero_height_m = ad.aero_height_m;
-        truth.pressure_altitude_m = self.atmosphere.pressure_altitude_at(ad.height_above_field_m);
+        // `ad.air` is the atmosphere at `ad.height_above_field_m` (the truth
+        // is never evaluated on held air): `pressure_altitude_at` without
+        // evaluating the atmosphere twice.
+        truth.pressure_altitude_m = crate::truth::atmosphere::pressure_altitude_m(ad.air.pressure_pa);
         truth.outside_air_temperature_k = ad.air.temperature_k;
         truth.air_density_kg_m3 = ad.air.density_kg_m3;
         truth.mach = ad.mach;
@@ -1149,9 +1155,8 @@ impl Simulator {
         mean[NOSE] = (mu_x, mu_y);
         let u = self.controls;
         // The atmosphere at the CG's height at the step's start.
-        let air = self
-            .atmosphere
-            .at_height(-(self.c_ned_runway * v3::<Runway>(&x0, POS)).z());
+        // (the truth evaluation at the step's start computed it, at the same state).
+        let air = self.step_start.air;
         let held = TyreForces::Held(&mean, air, None, None);
         let axpy = |a: &StateVec, k: &StateVec, s: f64| {
             let mut o = *a;
