@@ -1,4 +1,5 @@
-//! Speed of one thesis landing, best of `N` repeats, as one JSON line:
+//! Speed of one thesis landing, best of `N` repeats, in CPU milliseconds
+//! of the process per simulated second, as one JSON line:
 //! `{"ms_per_sim_s": .., "stop_time_s": .., "step_rate_hz": .., "surface": .., "truth_only": ..}`.
 //! By default the in-process landing (truth + FDR + estimator, as `runway-mu
 //! land --in-process` runs it); `--truth-only` times the simulator alone, for
@@ -11,9 +12,22 @@
 use estimator::Aircraft;
 use runway_friction_sim::tyre::Surface;
 use runway_friction_sim::{run_landing, RigidBodyIntegrator, RunOptions, Scenario, Simulator, TruthAircraft};
-use std::time::Instant;
 
-/// One landing: (wall seconds, simulated seconds to the stop). The aircraft
+/// CPU seconds this process has used (all threads), as Python's
+/// `time.process_time()` that times JSBSim in tests/bench/bench_jsbsim.py.
+fn process_cpu_s() -> f64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid, writable timespec for the duration of the
+    // call, and CLOCK_PROCESS_CPUTIME_ID is supported on Linux.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+    assert_eq!(rc, 0, "clock_gettime(CLOCK_PROCESS_CPUTIME_ID) failed");
+    ts.tv_sec as f64 + 1e-9 * ts.tv_nsec as f64
+}
+
+/// One landing: (CPU seconds, simulated seconds to the stop). The aircraft
 /// files are parsed before the clock starts (as JSBSim's timing in
 /// tests/bench/bench_jsbsim.py starts after its script and aircraft are
 /// loaded); the simulator's set-up, trim included, is timed.
@@ -24,7 +38,7 @@ fn one(sc: &Scenario, files: &(TruthAircraft, Aircraft), truth_only: bool) -> Re
         truth: truth.clone(),
         ..RunOptions::default()
     };
-    let t0 = Instant::now();
+    let t0 = process_cpu_s();
     let stop_s = if truth_only {
         let mut sim = Simulator::new(truth.clone(), sc.clone(), 0)?;
         while !sim.finished() {
@@ -37,7 +51,7 @@ fn one(sc: &Scenario, files: &(TruthAircraft, Aircraft), truth_only: bool) -> Re
             .summary
             .stop_time_s
     };
-    Ok((t0.elapsed().as_secs_f64(), stop_s))
+    Ok((process_cpu_s() - t0, stop_s))
 }
 
 fn main() -> Result<(), String> {
@@ -89,13 +103,16 @@ fn main() -> Result<(), String> {
     let mut best = f64::INFINITY;
     let mut stop = 0.0;
     for _ in 0..n.max(1) {
-        let (wall_s, stop_s) = one(&sc, &files, truth_only)?;
-        best = best.min(wall_s * 1e3 / stop_s);
+        let (cpu_s, stop_s) = one(&sc, &files, truth_only)?;
+        best = best.min(cpu_s * 1e3 / stop_s);
         stop = stop_s;
     }
     println!(
-        "{{\"ms_per_sim_s\": {best:.6}, \"stop_time_s\": {stop:.3}, \"step_rate_hz\": {:.1}, \"wheel_substeps\": {}, \"surface\": \"{}\", \"truth_only\": {truth_only}}}",
-        sc.landing.step_rate_hz, sc.landing.wheel_substeps, sc.runway.surface.name
+        "{{\"ms_per_sim_s\": {best:.6}, \"stop_time_s\": {stop:.3}, \"step_rate_hz\": {:.1}, \"wheel_substeps\": {}, \"rigid_body_integrator\": \"{:?}\", \"surface\": \"{}\", \"truth_only\": {truth_only}}}",
+        sc.landing.step_rate_hz,
+        sc.landing.wheel_substeps,
+        sc.landing.rigid_body_integrator,
+        sc.runway.surface.name
     );
     Ok(())
 }
