@@ -9,9 +9,11 @@
 //!
 //! `cargo run --release -p runway-friction-sim --example landing_speed -- [N] [--rate HZ] [--substeps N] [--integrator rk4|rk3|rk2] [--surface NAME] [--truth-only]`
 
-use estimator::Aircraft;
+use estimator::{Aircraft, EstimatorConfig};
 use runway_friction_sim::tyre::Surface;
-use runway_friction_sim::{run_landing, RigidBodyIntegrator, RunOptions, Scenario, Simulator, TruthAircraft};
+use runway_friction_sim::{
+    run_landing, FdrConfig, RigidBodyIntegrator, RunOptions, Scenario, Simulator, TruthAircraft,
+};
 
 /// CPU seconds this process has used (all threads), as Python's
 /// `time.process_time()` that times JSBSim in tests/bench/bench_jsbsim.py.
@@ -31,12 +33,20 @@ fn process_cpu_s() -> f64 {
 /// files are parsed before the clock starts (as JSBSim's timing in
 /// tests/bench/bench_jsbsim.py starts after its script and aircraft are
 /// loaded); the simulator's set-up, trim included, is timed.
-fn one(sc: &Scenario, files: &(TruthAircraft, Aircraft), truth_only: bool) -> Result<(f64, f64), String> {
+fn one(
+    sc: &Scenario,
+    files: &(TruthAircraft, Option<Aircraft>),
+    truth_only: bool,
+) -> Result<(f64, f64), String> {
     let (truth, aircraft) = files;
+    // `RunOptions::default()` but for the kept truth (and without parsing
+    // the truth aircraft's file again).
     let opts = RunOptions {
+        fdr: FdrConfig::appendix_m(),
+        seed: 0,
         keep_truth: false,
+        estimator: EstimatorConfig::default(),
         truth: truth.clone(),
-        ..RunOptions::default()
     };
     let t0 = process_cpu_s();
     let stop_s = if truth_only {
@@ -46,6 +56,9 @@ fn one(sc: &Scenario, files: &(TruthAircraft, Aircraft), truth_only: bool) -> Re
         }
         sim.time_s()
     } else {
+        let aircraft = aircraft
+            .as_ref()
+            .ok_or("the in-process landing needs the estimator's aircraft")?;
         run_landing(aircraft, sc, &opts, |_| {})
             .map_err(|e| e.to_string())?
             .summary
@@ -99,7 +112,10 @@ fn main() -> Result<(), String> {
     if let Some(i) = integrator {
         sc.landing.rigid_body_integrator = i;
     }
-    let files = (TruthAircraft::default_bizjet(), Aircraft::default_bizjet());
+    let files = (
+        TruthAircraft::default_bizjet(),
+        (!truth_only).then(Aircraft::default_bizjet),
+    );
     let mut best = f64::INFINITY;
     let mut stop = 0.0;
     for _ in 0..n.max(1) {
