@@ -90,6 +90,8 @@ pub struct Summary {
     pub step_rate_hz: f64,
     /// Wheel and antiskid sub-steps per step (1: single-rate RK4).
     pub wheel_substeps: u32,
+    /// The multirate rigid body's Runge-Kutta method (unused with one sub-step).
+    pub rigid_body_integrator: crate::scenario::RigidBodyIntegrator,
     pub touchdown_time_s: f64,
     pub stop_time_s: f64,
     /// Distance along the runway from touchdown to the stop.
@@ -295,6 +297,7 @@ pub fn run_landing_with(
         fdr_quantised: options.fdr.quantise,
         step_rate_hz: scenario.landing.step_rate_hz,
         wheel_substeps: scenario.landing.wheel_substeps,
+        rigid_body_integrator: scenario.landing.rigid_body_integrator,
         touchdown_time_s: td,
         stop_time_s: t_stop,
         stopping_distance_m: last.position_runway_m.x() - x_td,

@@ -8,7 +8,9 @@ use super::land::{CrosswindArg, SurfaceArg};
 use estimator::Aircraft;
 use indicatif::{ProgressBar, ProgressStyle};
 use runway_friction_sim::tyre::Surface;
-use runway_friction_sim::{run_batch, BatchRun, FdrConfig, RunOptions, Scenario, TruthAircraft};
+use runway_friction_sim::{
+    run_batch, BatchRun, FdrConfig, RigidBodyIntegrator, RunOptions, Scenario, TruthAircraft,
+};
 use serde::Serialize;
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -36,13 +38,16 @@ pub struct Args {
     /// Exact recorder: no quantisation to the FDR resolutions.
     #[arg(long)]
     exact: bool,
-    /// Rigid-body integration rate of the simulator, hertz (default: the scenario's, 200 Hz).
+    /// Rigid-body integration rate of the simulator, hertz (default: the scenario's, 100 Hz).
     #[arg(long, value_name = "HZ")]
     step_rate: Option<f64>,
-    /// Wheel and antiskid sub-steps per rigid-body step (default: the scenario's, 2;
+    /// Wheel and antiskid sub-steps per rigid-body step (default: the scenario's, 3;
     /// 1 = single-rate RK4, with --step-rate 1000 the step study's reference).
     #[arg(long, value_name = "N")]
     wheel_substeps: Option<u32>,
+    /// Runge-Kutta method of the multirate rigid body (default: the scenario's, rk2).
+    #[arg(long, value_enum)]
+    rigid_body_integrator: Option<IntegratorArg>,
     /// Fly a stabilised 3 deg approach from 400 ft instead of the thesis's start on the runway.
     #[arg(long)]
     approach: bool,
@@ -64,6 +69,24 @@ pub struct Args {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+}
+
+/// `--rigid-body-integrator`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+enum IntegratorArg {
+    Rk2,
+    Rk3,
+    Rk4,
+}
+
+impl IntegratorArg {
+    fn method(self) -> RigidBodyIntegrator {
+        match self {
+            Self::Rk2 => RigidBodyIntegrator::Rk2,
+            Self::Rk3 => RigidBodyIntegrator::Rk3,
+            Self::Rk4 => RigidBodyIntegrator::Rk4,
+        }
+    }
 }
 
 /// One CSV row: the run's seeds and the summary's main figures (SI).
@@ -184,6 +207,9 @@ pub fn run(a: Args) -> Result<(), String> {
             ));
         }
         scenario.landing.wheel_substeps = n;
+    }
+    if let Some(i) = a.rigid_body_integrator {
+        scenario.landing.rigid_body_integrator = i.method();
     }
     let truth = match &a.truth {
         Some(p) => TruthAircraft::from_file(p).map_err(|e| e.to_string())?,
