@@ -875,7 +875,7 @@ impl Simulator {
                 (ad, aero)
             }
         };
-        if let Some(r) = record.as_deref_mut() {
+        if let Some(r) = record {
             r.air = ad.air;
             r.aero = aero;
             r.spoiler_fraction = u.spoiler_fraction;

@@ -132,7 +132,7 @@ fn invalid_recorder_settings_are_rejected_by_name() {
 fn steps_off_the_recorder_grid_are_interpolated_at_the_sampling_instants() {
     let truth: Vec<TruthSample> = synthetic(4001)
         .into_iter()
-        .filter(|t| (t.time_s * 1e3).round() as usize % 33 == 0)
+        .filter(|t| ((t.time_s * 1e3).round() as usize).is_multiple_of(33))
         .collect();
     let mut cfg = FdrConfig::appendix_m();
     cfg.quantise = false;

@@ -18,10 +18,8 @@ use std::sync::{Arc, Mutex, OnceLock};
 enum Fdr {
     /// 50 Hz recorder, Appendix M resolutions, no noise.
     HighRate50,
-    /// 50 Hz, exact values, radio height recorded.
-    Exact50,
-    /// [`Fdr::Exact50`] on the truth of the 1 kHz single-rate reference
-    /// scheme (no integration error in the figure).
+    /// 50 Hz, exact values, radio height recorded, on the truth of the
+    /// 1 kHz single-rate reference scheme (no integration error in the figure).
     Exact50Reference,
 }
 
@@ -37,8 +35,8 @@ fn landing(surface: &str, fdr: Fdr, wind: CrosswindProfile) -> LandingResult {
         let ac = Aircraft::default_bizjet();
         let mut sc = Scenario::thesis(Surface::builtin(surface).unwrap());
         sc.landing.crosswind = wind;
-        let exact = matches!(fdr, Fdr::Exact50 | Fdr::Exact50Reference);
-        if fdr == Fdr::Exact50Reference {
+        let exact = fdr == Fdr::Exact50Reference;
+        if exact {
             sc.landing.step_rate_hz = 1000.0;
             sc.landing.wheel_substeps = 1;
         }
