@@ -1,6 +1,7 @@
 //! One full landing (the thesis's dry landing to the stop) with the
-//! scenario's default scheme (200 Hz rigid body, wheels and antiskid
-//! sub-stepped twice) and with the 1 kHz single-rate RK4 reference, truth
+//! scenario's default scheme (100 Hz rigid body by Ralston's RK2, main
+//! wheels and antiskid sub-stepped three times) and with the 1 kHz
+//! single-rate RK4 reference, truth
 //! alone and with recorder and estimator; and a batch of 100 landings over
 //! all cores (`run_batch`). The figure of merit is CPU time per simulated
 //! second (printed after the run for the truth alone).
