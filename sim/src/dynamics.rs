@@ -28,10 +28,12 @@
 //! integrates at 1 kHz with a converged result (see docs/simulator.md).
 //!
 //! Integration (docs/simulator.md, "Integration scheme"): by default
-//! multirate, the rigid body by fixed-step RK4 at the step rate with the
-//! wheels' spin, transient slip and the antiskid sub-cycled
-//! `wheel_substeps` times per step by a linearly implicit update
-//! ([`Simulator::step`]); with one sub-step, classical RK4 of the whole
+//! multirate, the rigid body by a fixed-step explicit Runge-Kutta method
+//! (`landing.rigid_body_integrator`, default Ralston's RK2) at the step
+//! rate with the main wheels' spin, transient slip and the antiskid
+//! sub-cycled `wheel_substeps` times per step and the unbraked nose wheel
+//! once, by a linearly implicit update ([`Simulator::step`]); with one
+//! sub-step, classical RK4 of the whole
 //! state. Controls (brake torque, steering, spoilers, thrust) are held over
 //! each (sub-)step: the antiskid and the steering law are sampled
 //! controllers.
@@ -746,10 +748,11 @@ impl Simulator {
         [0, 1, 2].map(|i| self.gear[i].kinematics(&body, if i == NOSE { steering_rad } else { 0.0 }))
     }
 
-    /// State derivative at `(t, x)` under `u`; the truth's attitude outputs
-    /// are filled only when `full` (the RK4 stages do not need them); with
-    /// `record` (instantaneous tyre forces) the legs' kinematics and the
-    /// aerodynamics are kept for the next step's first stage.
+    /// State derivative at `(t, x)` under `u`; the truth is written to
+    /// `truth_out` when given (the Runge-Kutta stages do not need it); with
+    /// `record` (the truth evaluation) the legs' kinematics, the
+    /// aerodynamics and the air state are kept for the next step's first
+    /// stage.
     fn evaluate_with(
         &self,
         t: f64,
@@ -1036,14 +1039,15 @@ impl Simulator {
     }
 
     /// Multirate step: the rigid body (with aerodynamics, engines, struts,
-    /// autopilot and steering) by RK4 at the step rate; the stiff part, each
-    /// wheel's spin and transient slip and the antiskid, sub-cycled at
-    /// `wheel_substeps` times that rate on the body's contact kinematics
-    /// interpolated over the step, with one tyre-model evaluation per
-    /// sub-step (linearly implicit update). The body then sees each leg's
-    /// friction coefficients averaged over the sub-steps, applied with the
-    /// normal load and geometry of every RK4 stage, so the tyre impulse over
-    /// the step is the sub-cycled one.
+    /// autopilot and steering) by the scenario's Runge-Kutta method at the
+    /// step rate; the stiff part, each main wheel's spin and transient slip
+    /// and the antiskid, sub-cycled at `wheel_substeps` times that rate on
+    /// the body's contact kinematics interpolated over the step (the
+    /// unbraked nose wheel in one update over the step), with one
+    /// tyre-model evaluation per (sub-)step (linearly implicit update). The
+    /// body then sees each leg's friction coefficients averaged over the
+    /// sub-steps, applied with the normal load and geometry of every stage,
+    /// so the tyre impulse over the step is the sub-cycled one.
     fn step_multirate(&mut self) {
         self.update_controls(self.dt, false);
         let t = self.time_s();

@@ -2,7 +2,7 @@
 //! antiskid and a flight-data recorder. A library only: the command line,
 //! FMU co-simulation, Rerun recordings and CSV live in the `runway-mu` crate.
 //!
-//! - [`dynamics`]: the simulator: state, controls, RK4 ([`Simulator`]), over
+//! - [`dynamics`]: the simulator: state, controls, the multirate and RK4 schemes ([`Simulator`]), over
 //!   [`gear`] (strut, contact, wheel), [`air_data`] and [`rigid_body`].
 //! - [`autopilot`], [`trim`]: the approach autopilot (glide path, flare,
 //!   de-rotation) and the trim it starts from.
