@@ -2,12 +2,14 @@
 //! integration scheme against the 1 kHz single-rate RK4 reference run of
 //! the same model (same seed, same recorder). A scheme is `RATExN`: the
 //! rigid body at RATE Hz with N wheel/antiskid sub-steps per step
-//! (multirate), `RATEx1` single-rate RK4. Prints, per scheme, the relative
+//! (multirate; `RATExNrk2` / `rk3` / `rk4` its Runge-Kutta method, RK4 when
+//! not given), `RATEx1` single-rate RK4. Without schemes, the rows of the
+//! table in docs/simulator.md. Prints, per scheme, the relative
 //! error of the stopping distance and of the mean true and estimated mu
 //! during full braking, and the CPU time per simulated second of the truth
 //! alone.
 //!
-//! `cargo run --release -p runway-friction-sim --example step_study [--approach] [RATExN ...]`
+//! `cargo run --release -p runway-friction-sim --example step_study [--approach] [RATExN[rkK] ...]`
 
 use estimator::Aircraft;
 use runway_friction_sim::tyre::Surface;
@@ -85,20 +87,23 @@ fn main() {
         .map(|a| parse_scheme(a))
         .collect();
     let schemes = if schemes.is_empty() {
+        use RigidBodyIntegrator::{Rk2, Rk3, Rk4};
+        // The table in docs/simulator.md, "Step-size study".
         vec![
-            (500.0, 1),
-            (250.0, 1),
-            (200.0, 1),
-            (200.0, 2),
-            (200.0, 3),
-            (200.0, 5),
-            (160.0, 5),
-            (125.0, 8),
-            (100.0, 10),
+            (500.0, 1, Rk4),
+            (250.0, 1, Rk4),
+            (200.0, 1, Rk4),
+            (100.0, 1, Rk4),
+            (200.0, 2, Rk4),
+            (125.0, 3, Rk2),
+            (100.0, 2, Rk2),
+            (100.0, 3, Rk4),
+            (100.0, 3, Rk3),
+            (100.0, 3, Rk2),
+            (100.0, 4, Rk2),
+            (80.0, 4, Rk2),
+            (50.0, 6, Rk2),
         ]
-        .into_iter()
-        .map(|(r, n)| (r, n, RigidBodyIntegrator::Rk4))
-        .collect()
     } else {
         schemes
     };
