@@ -28,10 +28,12 @@
 //! integrates at 1 kHz with a converged result (see docs/simulator.md).
 //!
 //! Integration (docs/simulator.md, "Integration scheme"): by default
-//! multirate, the rigid body by fixed-step RK4 at the step rate with the
-//! wheels' spin, transient slip and the antiskid sub-cycled
-//! `wheel_substeps` times per step by a linearly implicit update
-//! ([`Simulator::step`]); with one sub-step, classical RK4 of the whole
+//! multirate, the rigid body by a fixed-step explicit Runge-Kutta method
+//! (`landing.rigid_body_integrator`, default Ralston's RK2) at the step
+//! rate with the main wheels' spin, transient slip and the antiskid
+//! sub-cycled `wheel_substeps` times per step and the unbraked nose wheel
+//! once, by a linearly implicit update ([`Simulator::step`]); with one
+//! sub-step, classical RK4 of the whole
 //! state. Controls (brake torque, steering, spoilers, thrust) are held over
 //! each (sub-)step: the antiskid and the steering law are sampled
 //! controllers.
@@ -41,13 +43,13 @@ use crate::antiskid::{Antiskid, AntiskidInputs};
 use crate::autopilot::{ApInputs, Autopilot};
 pub use crate::gear::GearTruth;
 use crate::gear::{
-    kinematic_slip, tan_slip_angle, tyre_curve_speed_mps, BodyState, GearLeg, LegInputs, LegKinematics,
-    AIRBORNE_SLIP_RELAXATION_S,
+    kinematic_slip, speed_mps, tan_slip_angle, tyre_curve_speed_mps, BodyState, GearLeg, LegInputs,
+    LegKinematics, AIRBORNE_SLIP_RELAXATION_S,
 };
 use crate::rigid_body::{quaternion_rate, MassModel};
-use crate::scenario::{LandingConfig, Scenario};
+use crate::scenario::{LandingConfig, RigidBodyIntegrator, Scenario};
 use crate::truth::aero::Surfaces;
-use crate::truth::aero::{aero_forces_with, SurfaceTerms};
+use crate::truth::aero::{aero_forces_with, AeroForces, SurfaceTerms};
 use crate::truth::{AeroInputs, Atmosphere, EngineState, RateLimited, TruthAircraft};
 use crate::tyre::{self, Surface};
 use crate::wind::WindField;
@@ -88,7 +90,37 @@ enum TyreForces<'a> {
         &'a [(f64, f64); N_GEAR],
         crate::truth::AirState,
         Option<&'a [LegKinematics; N_GEAR]>,
+        Option<&'a AeroForces>,
     ),
+}
+
+/// What the truth evaluation at the current state computed that the next
+/// step's first rigid-body stage, at the same state, can reuse bit for bit:
+/// the legs' contact kinematics (under the steering it used) and the
+/// aerodynamic force and moment (under its spoiler and surface positions).
+#[derive(Clone, Copy, Debug, Default)]
+struct StepStart {
+    kinematics: [LegKinematics; N_GEAR],
+    steering_rad: f64,
+    aero: AeroForces,
+    spoiler_fraction: f64,
+    surfaces: Surfaces,
+    /// The atmosphere at the CG.
+    air: crate::truth::AirState,
+}
+
+impl StepStart {
+    /// The aerodynamics at the step's start if the controls they depend on
+    /// have not moved since the truth evaluation.
+    fn aero_under(&self, u: &Controls) -> Option<&AeroForces> {
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        let (s, v) = (&self.surfaces, &u.surfaces);
+        (same(self.spoiler_fraction, u.spoiler_fraction)
+            && same(s.elevator_rad, v.elevator_rad)
+            && same(s.aileron_rad, v.aileron_rad)
+            && same(s.rudder_rad, v.rudder_rad))
+        .then_some(&self.aero)
+    }
 }
 
 /// Linearly implicit (Rosenbrock-type, trapezoidal weight) wheel update:
@@ -201,7 +233,7 @@ struct Controls {
     thrust_force_body_n: Vec3<Body>,
     thrust_moment_body_n_m: Vec3<Body>,
     /// The aerodynamic table terms at the landing's flap setting and the
-    /// held spoiler position.
+    /// held spoiler position (always `SurfaceTerms::at(flap, spoiler_fraction)`).
     aero_surface_terms: SurfaceTerms,
 }
 
@@ -236,6 +268,11 @@ pub struct Simulator {
     /// The state derivative at the current state (from the truth evaluation):
     /// the multirate scheme's predictor.
     dx_truth: StateVec,
+    /// The truth evaluation's kinematics and aerodynamics at the current state.
+    step_start: StepStart,
+    /// Per engine: thrust direction and position from the CG (body axes)
+    /// and the spool lag's factor over one step.
+    engine_constants: Vec<(Vec3<Body>, Vec3<Body>, f64)>,
     /// Wheel and antiskid sub-steps per rigid-body step (1: single-rate RK4).
     wheel_substeps: usize,
     /// Each leg's tyre model with its inputs validated (multirate wheels).
@@ -425,6 +462,8 @@ impl Simulator {
             autopilot: None,
             truth: TruthSample::default(),
             dx_truth: [0.0; NX],
+            step_start: StepStart::default(),
+            engine_constants: Vec::new(),
             wheel_substeps,
             curves,
             touchdown_crossing: None,
@@ -437,6 +476,16 @@ impl Simulator {
             sim.controls.surfaces.elevator_rad = trim.elevator_rad;
         }
         sim.aero_reference = sim.aircraft.aero_reference_from_cg();
+        sim.engine_constants = (0..sim.aircraft.engines.len())
+            .map(|i| {
+                let e = &sim.aircraft.engines[i];
+                (
+                    Vec3::<Body>::from_array(e.direction()),
+                    sim.aircraft.engine_position_from_cg(i),
+                    EngineState::spool_factor(e, dt),
+                )
+            })
+            .collect();
         sim.controls.aero_surface_terms = SurfaceTerms::at(
             &sim.aircraft.aero,
             sim.scenario.landing.flap_rad,
@@ -483,9 +532,19 @@ impl Simulator {
 
     /// The truth (and the derivative) at the current state and controls.
     fn refresh_truth(&mut self) {
-        let (dx, truth) = self.evaluate(self.time_s(), &self.x, &self.controls);
+        let mut start = StepStart::default();
+        let mut truth = TruthSample::default();
+        let dx = self.evaluate_with(
+            self.time_s(),
+            &self.x,
+            &self.controls,
+            TyreForces::Instantaneous,
+            Some(&mut truth),
+            Some(&mut start),
+        );
         self.dx_truth = dx;
         self.truth = truth;
+        self.step_start = start;
     }
     /// Free-rolling wheel speeds at the current ground speed.
     pub fn spin_up_wheels(&mut self) {
@@ -506,9 +565,9 @@ impl Simulator {
     /// step rate; the actuators and engines advance by `dt_actuators` (0
     /// when only reading the initial positions).
     fn update_controls(&mut self, dt_actuators: f64, antiskid: bool) {
-        let lc = self.scenario.landing.clone();
+        let lc = &self.scenario.landing;
         let t = self.time_s();
-        let tr = self.truth;
+        let tr = &self.truth;
         if self.touchdown_time_s.is_none() && self.step_index > 0 && tr.weight_on_wheels {
             self.touchdown_time_s = Some(t);
         }
@@ -541,9 +600,13 @@ impl Simulator {
         let spoiler_cmd = if td.is_some() { 1.0 } else { 0.0 };
         self.spoilers
             .update(spoiler_cmd, self.aircraft.spoilers.deploy_time_s, dt_actuators);
-        self.controls.spoiler_fraction = self.spoilers.position;
-        self.controls.aero_surface_terms =
-            SurfaceTerms::at(&self.aircraft.aero, lc.flap_rad, self.controls.spoiler_fraction);
+        // The flap and spoiler table terms, looked up again only when the
+        // spoilers have moved (the flap is the landing's, fixed).
+        if self.spoilers.position.to_bits() != self.controls.spoiler_fraction.to_bits() {
+            self.controls.spoiler_fraction = self.spoilers.position;
+            self.controls.aero_surface_terms =
+                SurfaceTerms::at(&self.aircraft.aero, lc.flap_rad, self.controls.spoiler_fraction);
+        }
         // Engines: idle, or reverse selected `reverse_delay_s` after
         // touchdown; the throttle advances to reverse power once the doors
         // are nearly open (the reverser interlock) and returns to idle below
@@ -593,6 +656,7 @@ impl Simulator {
             None => 0.0,
         };
         let mut thrust = [0.0; MAX_ENGINES];
+        let mut lapse_memo: Option<(u64, f64)> = None;
         let (mut f_t, mut m_t) = (Vec3::<Body>::zero(), Vec3::<Body>::zero());
         for (i, e) in self.aircraft.engines.iter().enumerate() {
             let st = &mut self.engines[i];
@@ -606,12 +670,25 @@ impl Simulator {
             } else {
                 ap_throttle
             };
-            st.update(e, throttle, reverse_selected, dt_actuators);
+            let (direction, position, spool_factor) = &self.engine_constants[i];
+            let k = if dt_actuators == self.dt {
+                *spool_factor
+            } else {
+                EngineState::spool_factor(e, dt_actuators)
+            };
+            st.update_with_spool_factor(e, throttle, reverse_selected, dt_actuators, k);
             if lc.thrust_enabled {
-                thrust[i] = st.net_thrust_n(e, tr.mach, density_ratio);
-                let f = Vec3::<Body>::from_array(e.direction()) * thrust[i];
+                // Engines of one exponent share the density lapse.
+                let exponent = e.density_exponent.to_bits();
+                let lapse = match lapse_memo {
+                    Some((x, l)) if x == exponent => l,
+                    _ => e.density_lapse(density_ratio),
+                };
+                lapse_memo = Some((exponent, lapse));
+                thrust[i] = st.net_thrust_with_density_lapse(e, tr.mach, lapse);
+                let f = *direction * thrust[i];
                 f_t += f;
-                m_t += self.aircraft.engine_position_from_cg(i).cross(&f);
+                m_t += position.cross(&f);
             }
         }
         self.controls.net_thrust_n = thrust;
@@ -654,11 +731,6 @@ impl Simulator {
         Rotation::from_matrix_unchecked(quat(x).to_rotation_matrix())
     }
 
-    /// State derivative and the truth at `(t, x)` under `u`.
-    fn evaluate(&self, t: f64, x: &StateVec, u: &Controls) -> (StateVec, TruthSample) {
-        self.evaluate_with(t, x, u, TyreForces::Instantaneous, true)
-    }
-
     /// The rigid body as the legs see it at `x`.
     fn body_state<'a>(x: &StateVec, c: &'a Rotation<Body, Runway>) -> BodyState<'a> {
         BodyState {
@@ -676,16 +748,21 @@ impl Simulator {
         [0, 1, 2].map(|i| self.gear[i].kinematics(&body, if i == NOSE { steering_rad } else { 0.0 }))
     }
 
-    /// State derivative at `(t, x)` under `u`; the truth's attitude outputs
-    /// are filled only when `full` (the RK4 stages do not need them).
+    /// State derivative at `(t, x)` under `u`; the truth is written to
+    /// `truth_out` when given (the Runge-Kutta stages do not need it); with
+    /// `record` (the truth evaluation) the legs' kinematics, the
+    /// aerodynamics and the air state are kept for the next step's first
+    /// stage.
     fn evaluate_with(
         &self,
         t: f64,
         x: &StateVec,
         u: &Controls,
         tyres: TyreForces,
-        full: bool,
-    ) -> (StateVec, TruthSample) {
+        truth_out: Option<&mut TruthSample>,
+        mut record: Option<&mut StepStart>,
+    ) -> StateVec {
+        let full = truth_out.is_some();
         let ac = &self.aircraft;
         let lc = &self.scenario.landing;
         let q = quat_components(x);
@@ -696,11 +773,7 @@ impl Simulator {
         let body = Self::body_state(x, &c);
 
         let mut dx = [0.0; NX];
-        let mut truth = TruthSample {
-            time_s: t,
-            mass_kg: ac.mass.mass_kg,
-            ..TruthSample::default()
-        };
+        let mut gear_truth = [GearTruth::default(); N_GEAR];
         let mut tyre_f_b = Vec3::<Body>::zero();
         let mut tyre_m_b = Vec3::<Body>::zero();
         match tyres {
@@ -713,6 +786,7 @@ impl Simulator {
                     // (`CombinedCurve::new`).
                     let out = leg.evaluate_validated(
                         &self.scenario.runway.surface,
+                        &self.curves[i],
                         &body,
                         &LegInputs {
                             wheel_speed_radps: x[WHEEL + i],
@@ -724,16 +798,21 @@ impl Simulator {
                     );
                     tyre_f_b += out.force_body_n;
                     tyre_m_b += out.moment_body_n_m;
+                    if let Some(r) = record.as_deref_mut() {
+                        r.kinematics[i] = out.kinematics;
+                    }
                     dx[WHEEL + i] = out.wheel_acceleration_radps2;
                     dx[SLIP + i] = out.tyre_slip_rate_per_s;
-                    truth.gear[i] = GearTruth {
-                        brake_command: self.brake_command[i],
-                        antiskid_active: i != NOSE && self.antiskid_active[i - 1],
-                        ..out.truth
-                    };
+                    if full {
+                        gear_truth[i] = GearTruth {
+                            brake_command: self.brake_command[i],
+                            antiskid_active: i != NOSE && self.antiskid_active[i - 1],
+                            ..out.truth
+                        };
+                    }
                 }
             }
-            TyreForces::Held(coefficients, _, known) => {
+            TyreForces::Held(coefficients, _, known, _) => {
                 for (i, leg) in self.gear.iter().enumerate() {
                     let k = match known {
                         Some(kin) => kin[i],
@@ -748,43 +827,64 @@ impl Simulator {
         }
 
         let wind = self.wind.wind_runway_mps(t);
-        let ad = air_data(
-            &AirDataContext {
-                atmosphere: &self.atmosphere,
-                c_ned_runway: &self.c_ned_runway,
-                aero_reference_body_m: self.aero_reference,
-                held_air: match tyres {
-                    TyreForces::Held(_, air, _) => Some(air),
-                    TyreForces::Instantaneous => None,
+        let air_data_here = || {
+            air_data(
+                &AirDataContext {
+                    atmosphere: &self.atmosphere,
+                    c_ned_runway: &self.c_ned_runway,
+                    aero_reference_body_m: self.aero_reference,
+                    held_air: match tyres {
+                        TyreForces::Held(_, air, _, _) => Some(air),
+                        TyreForces::Instantaneous => None,
+                    },
                 },
-            },
-            &c,
-            pos,
-            vel,
-            wind,
-        );
-        let aero = if lc.aero_enabled {
-            aero_forces_with(
-                &ac.aero,
-                &ac.reference,
-                self.aero_reference,
-                &AeroInputs {
-                    alpha_rad: ad.alpha_rad,
-                    beta_rad: ad.beta_rad,
-                    true_airspeed_mps: ad.true_airspeed_mps,
-                    air_density_kg_m3: ad.air.density_kg_m3,
-                    mach: ad.mach,
-                    flap_rad: lc.flap_rad,
-                    spoiler_position: u.spoiler_fraction,
-                    body_rates_radps: omega,
-                    height_m: ad.aero_height_m,
-                    surfaces: u.surfaces,
-                },
-                &u.aero_surface_terms,
+                &c,
+                pos,
+                vel,
+                wind,
             )
-        } else {
-            Default::default()
         };
+        let aero_from = |ad: &crate::air_data::AirData| {
+            if lc.aero_enabled {
+                aero_forces_with(
+                    &ac.aero,
+                    &ac.reference,
+                    self.aero_reference,
+                    &AeroInputs {
+                        alpha_rad: ad.alpha_rad,
+                        beta_rad: ad.beta_rad,
+                        true_airspeed_mps: ad.true_airspeed_mps,
+                        air_density_kg_m3: ad.air.density_kg_m3,
+                        mach: ad.mach,
+                        flap_rad: lc.flap_rad,
+                        spoiler_position: u.spoiler_fraction,
+                        body_rates_radps: omega,
+                        height_m: ad.aero_height_m,
+                        surfaces: u.surfaces,
+                    },
+                    &u.aero_surface_terms,
+                )
+            } else {
+                AeroForces::default()
+            }
+        };
+        let (ad, aero) = match tyres {
+            // The first stage of a step whose controls left the truth's
+            // aerodynamics unchanged (the air data are not needed there).
+            TyreForces::Held(_, _, _, Some(known)) if !full => (Default::default(), *known),
+            _ => {
+                let ad = air_data_here();
+                let aero = aero_from(&ad);
+                (ad, aero)
+            }
+        };
+        if let Some(r) = record {
+            r.air = ad.air;
+            r.aero = aero;
+            r.spoiler_fraction = u.spoiler_fraction;
+            r.surfaces = u.surfaces;
+            r.steering_rad = u.steering_rad;
+        }
 
         let f_b = aero.force_body_n + u.thrust_force_body_n + tyre_f_b;
         let m_b = aero.moment_body_n_m + u.thrust_moment_body_n_m + tyre_m_b;
@@ -797,10 +897,16 @@ impl Simulator {
         dx[QUAT..QUAT + 4].copy_from_slice(&quaternion_rate(q, omega));
         put3(&mut dx, RATES, self.mass.angular_acceleration(omega, m_b));
 
-        if !full {
-            return (dx, truth);
-        }
+        let Some(truth) = truth_out else {
+            return dx;
+        };
         // Truth outputs.
+        *truth = TruthSample {
+            time_s: t,
+            mass_kg: ac.mass.mass_kg,
+            gear: gear_truth,
+            ..TruthSample::default()
+        };
         let qn = quat(x);
         let c_rb: Rotation<Body, Runway> = Rotation::from_matrix_unchecked(qn.to_rotation_matrix());
         let c_nb = self.c_ned_runway.after(&c_rb);
@@ -812,14 +918,17 @@ impl Simulator {
         truth.attitude_runway = EulerAngles::new(r_rw, p_rw, y_rw);
         truth.attitude_ned = EulerAngles::new(r_ned, p_ned, y_ned);
         truth.body_rates_radps = omega;
-        truth.ground_speed_mps = vel.x().hypot(vel.y());
+        truth.ground_speed_mps = speed_mps(vel.x(), vel.y());
         truth.true_airspeed_mps = ad.true_airspeed_mps;
         truth.alpha_rad = ad.alpha_rad;
         truth.beta_rad = ad.beta_rad;
         truth.wind_runway_mps = wind;
         truth.cg_height_m = -pos.z();
         truth.aero_height_m = ad.aero_height_m;
-        truth.pressure_altitude_m = self.atmosphere.pressure_altitude_at(ad.height_above_field_m);
+        // `ad.air` is the atmosphere at `ad.height_above_field_m` (the truth
+        // is never evaluated on held air): `pressure_altitude_at` without
+        // evaluating the atmosphere twice.
+        truth.pressure_altitude_m = crate::truth::atmosphere::pressure_altitude_m(ad.air.pressure_pa);
         truth.outside_air_temperature_k = ad.air.temperature_k;
         truth.air_density_kg_m3 = ad.air.density_kg_m3;
         truth.mach = ad.mach;
@@ -853,7 +962,7 @@ impl Simulator {
         truth.full_braking = self.pilot_brake > 0.0 && self.antiskid_active.iter().any(|a| *a);
         truth.weight_on_wheels = truth.gear[LEFT].strut_compression_m > WOW_COMPRESSION_M
             || truth.gear[RIGHT].strut_compression_m > WOW_COMPRESSION_M;
-        (dx, truth)
+        dx
     }
 
     /// Advance one step (single-rate RK4, or the multirate scheme when the
@@ -911,10 +1020,10 @@ impl Simulator {
             o
         };
         let f = TyreForces::Instantaneous;
-        let (k1, _) = self.evaluate_with(t, &x0, &u, f, false);
-        let (k2, _) = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k1, 0.5 * h), &u, f, false);
-        let (k3, _) = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k2, 0.5 * h), &u, f, false);
-        let (k4, _) = self.evaluate_with(t + h, &axpy(&x0, &k3, h), &u, f, false);
+        let k1 = self.evaluate_with(t, &x0, &u, f, None, None);
+        let k2 = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k1, 0.5 * h), &u, f, None, None);
+        let k3 = self.evaluate_with(t + 0.5 * h, &axpy(&x0, &k2, 0.5 * h), &u, f, None, None);
+        let k4 = self.evaluate_with(t + h, &axpy(&x0, &k3, h), &u, f, None, None);
         let mut x = x0;
         for i in 0..NX {
             x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
@@ -930,14 +1039,15 @@ impl Simulator {
     }
 
     /// Multirate step: the rigid body (with aerodynamics, engines, struts,
-    /// autopilot and steering) by RK4 at the step rate; the stiff part, each
-    /// wheel's spin and transient slip and the antiskid, sub-cycled at
-    /// `wheel_substeps` times that rate on the body's contact kinematics
-    /// interpolated over the step, with one tyre-model evaluation per
-    /// sub-step (linearly implicit update). The body then sees each leg's
-    /// friction coefficients averaged over the sub-steps, applied with the
-    /// normal load and geometry of every RK4 stage, so the tyre impulse over
-    /// the step is the sub-cycled one.
+    /// autopilot and steering) by the scenario's Runge-Kutta method at the
+    /// step rate; the stiff part, each main wheel's spin and transient slip
+    /// and the antiskid, sub-cycled at `wheel_substeps` times that rate on
+    /// the body's contact kinematics interpolated over the step (the
+    /// unbraked nose wheel in one update over the step), with one
+    /// tyre-model evaluation per (sub-)step (linearly implicit update). The
+    /// body then sees each leg's friction coefficients averaged over the
+    /// sub-steps, applied with the normal load and geometry of every stage,
+    /// so the tyre impulse over the step is the sub-cycled one.
     fn step_multirate(&mut self) {
         self.update_controls(self.dt, false);
         let t = self.time_s();
@@ -953,17 +1063,24 @@ impl Simulator {
         for (p, d) in xp[..WHEEL].iter_mut().zip(&self.dx_truth[..WHEEL]) {
             *p += big_h * d;
         }
-        let kin0 = self.leg_kinematics(&x0, steering);
+        // The truth evaluation at the step's start computed the legs'
+        // kinematics: the mains' as they are, the nose's if the steering
+        // has not moved since.
+        let mut kin0 = self.step_start.kinematics;
+        if self.step_start.steering_rad.to_bits() != steering.to_bits() {
+            let c = Rotation::<Body, Runway>::from_quaternion_wxyz(quat_components(&x0));
+            kin0[NOSE] = self.gear[NOSE].kinematics(&Self::body_state(&x0, &c), steering);
+        }
         let kin1 = self.leg_kinematics(&xp, steering);
-        let gs0 = x0[VEL].hypot(x0[VEL + 1]);
-        let gs1 = xp[VEL].hypot(xp[VEL + 1]);
+        let gs0 = speed_mps(x0[VEL], x0[VEL + 1]);
+        let gs1 = speed_mps(xp[VEL], xp[VEL + 1]);
         let surface = &self.scenario.runway.surface;
         let rolling = |k: &LegKinematics, i: usize| {
             if k.normal_load_n > 0.0 {
                 tyre::rolling_resistance_validated(
                     surface,
                     &self.gear[i].tyre,
-                    k.vx_mps.hypot(k.vy_mps),
+                    speed_mps(k.vx_mps, k.vy_mps),
                     k.normal_load_n,
                 )
                 .map(|r| r.total())
@@ -1004,7 +1121,8 @@ impl Simulator {
             }
             // The wheels, on the kinematics at the sub-step's midpoint.
             let fm = (j as f64 + 0.5) / n_sub as f64;
-            for i in 0..N_GEAR {
+            // The main wheels; the unbraked nose wheel after the loop.
+            for i in LEFT..=RIGHT {
                 let (w1, s1, mu_x, mu_y) = self.wheel_substep(
                     i,
                     h,
@@ -1022,12 +1140,28 @@ impl Simulator {
                 mean[i].1 += mu_y / n_sub as f64;
             }
         }
+        // The nose wheel has no brake and no antiskid sampling its slip:
+        // one implicit update over the whole step on the kinematics at its
+        // midpoint (A-stable, and split where the slip moves fast, as at
+        // the nose gear's touchdown), its coefficients held over the step.
+        let (w1, s1, mu_x, mu_y) = self.wheel_substep(
+            NOSE,
+            big_h,
+            lerp(kin0[NOSE].normal_load_n, kin1[NOSE].normal_load_n, 0.5),
+            lerp(kin0[NOSE].vx_mps, kin1[NOSE].vx_mps, 0.5),
+            lerp(kin0[NOSE].vy_mps, kin1[NOSE].vy_mps, 0.5),
+            lerp(rr0[NOSE], rr1[NOSE], 0.5),
+            self.controls.brake_torque_n_m[NOSE],
+            omega[NOSE],
+            slip[NOSE],
+        );
+        (omega[NOSE], slip[NOSE]) = (w1, s1);
+        mean[NOSE] = (mu_x, mu_y);
         let u = self.controls;
         // The atmosphere at the CG's height at the step's start.
-        let air = self
-            .atmosphere
-            .at_height(-(self.c_ned_runway * v3::<Runway>(&x0, POS)).z());
-        let held = TyreForces::Held(&mean, air, None);
+        // (the truth evaluation at the step's start computed it, at the same state).
+        let air = self.step_start.air;
+        let held = TyreForces::Held(&mean, air, None, None);
         let axpy = |a: &StateVec, k: &StateVec, s: f64| {
             let mut o = *a;
             for (oi, ki) in o.iter_mut().zip(k.iter()) {
@@ -1037,13 +1171,63 @@ impl Simulator {
         };
         // The first stage is at the step's start, whose leg kinematics
         // (under the same steering) the sub-steps interpolated from.
-        let (k1, _) = self.evaluate_with(t, &x0, &u, TyreForces::Held(&mean, air, Some(&kin0)), false);
-        let (k2, _) = self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k1, 0.5 * big_h), &u, held, false);
-        let (k3, _) = self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k2, 0.5 * big_h), &u, held, false);
-        let (k4, _) = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), &u, held, false);
+        let first = TyreForces::Held(&mean, air, Some(&kin0), self.step_start.aero_under(&u));
+        let k1 = self.evaluate_with(t, &x0, &u, first, None, None);
         let mut x = x0;
-        for i in 0..WHEEL {
-            x[i] += big_h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        match self.scenario.landing.rigid_body_integrator {
+            RigidBodyIntegrator::Rk4 => {
+                let k2 = self.evaluate_with(
+                    t + 0.5 * big_h,
+                    &axpy(&x0, &k1, 0.5 * big_h),
+                    &u,
+                    held,
+                    None,
+                    None,
+                );
+                let k3 = self.evaluate_with(
+                    t + 0.5 * big_h,
+                    &axpy(&x0, &k2, 0.5 * big_h),
+                    &u,
+                    held,
+                    None,
+                    None,
+                );
+                let k4 = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), &u, held, None, None);
+                for i in 0..WHEEL {
+                    x[i] += big_h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+                }
+            }
+            RigidBodyIntegrator::Rk3 => {
+                // Ralston's third-order method (nodes 0, 1/2, 3/4).
+                let k2 = self.evaluate_with(
+                    t + 0.5 * big_h,
+                    &axpy(&x0, &k1, 0.5 * big_h),
+                    &u,
+                    held,
+                    None,
+                    None,
+                );
+                let k3 = self.evaluate_with(
+                    t + 0.75 * big_h,
+                    &axpy(&x0, &k2, 0.75 * big_h),
+                    &u,
+                    held,
+                    None,
+                    None,
+                );
+                for i in 0..WHEEL {
+                    x[i] += big_h / 9.0 * (2.0 * k1[i] + 3.0 * k2[i] + 4.0 * k3[i]);
+                }
+            }
+            RigidBodyIntegrator::Rk2 => {
+                // Ralston's second-order method (nodes 0, 2/3).
+                let c2 = 2.0 / 3.0;
+                let k2 =
+                    self.evaluate_with(t + c2 * big_h, &axpy(&x0, &k1, c2 * big_h), &u, held, None, None);
+                for i in 0..WHEEL {
+                    x[i] += big_h * (0.25 * k1[i] + 0.75 * k2[i]);
+                }
+            }
         }
         let qn = quat(&x);
         x[QUAT..QUAT + 4].copy_from_slice(&[qn.w, qn.i, qn.j, qn.k]);
