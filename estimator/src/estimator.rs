@@ -15,7 +15,7 @@ use crate::equilibrium::Equilibrium;
 use crate::filter::{SavitzkyGolay, Window, MAX_WINDOW};
 use crate::frames::{Body, EulerAngles, RunwayOrientation, Vec3};
 use crate::friction_limited::{BrakeRecord, BrakingEvidence, FrictionLimited};
-use crate::sample::{status, Estimate, FdrSample, GearEstimate};
+use crate::sample::{status, Estimate, FdrSample, GearEstimate, SigmaParts};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
@@ -546,7 +546,9 @@ impl Estimator {
     /// normal load `N` and the nose load `N_n` follows exactly:
     /// `dmu = (dX - mu dN) / N`,
     /// `dmu_b = (dX - rr dN_n - mu_b (dN - dN_n)) / N_main`.
-    /// Independent sources add in quadrature:
+    /// Independent sources add in quadrature; each is recorded in the
+    /// frame's [`SigmaParts`] by how it behaves over a phase (bias-like,
+    /// smoothed noise, differentiated noise):
     /// - accelerometer noise per axis (reduced by the window's smoothing
     ///   gain) and bias per axis (not reduced);
     /// - angular accelerations from twice-differentiated attitude noise
@@ -572,7 +574,7 @@ impl Estimator {
         aero: &Wrench,
         thrust: &Wrench,
         rotation: (&crate::frames::Rotation<Body, crate::frames::Runway>, f64, f64),
-    ) -> (f64, f64) {
+    ) -> (SigmaParts, SigmaParts) {
         let u = &self.aircraft.uncertainty;
         let (total_n, main_n, rr) = n;
         let (c_rb, c_h, s_h) = rotation;
@@ -586,10 +588,17 @@ impl Estimator {
                 (dx - rr * dn_nose - mu_b * (dn - dn_nose)) / main_n,
             )
         };
-        let mut var = (0.0, 0.0);
-        let mut add = |(a, b): (f64, f64)| {
-            var.0 += a * a;
-            var.1 += b * b;
+        let (mut pl, mut pb) = (SigmaParts::default(), SigmaParts::default());
+        // Independent sources within one class add in quadrature.
+        let mut noise = (0.0, 0.0);
+        let mut rate = (0.0, 0.0);
+        let sq = |acc: &mut (f64, f64), (a, b): (f64, f64)| {
+            acc.0 += a * a;
+            acc.1 += b * b;
+        };
+        let mut slot = |k: usize, (a, b): (f64, f64)| {
+            pl.correlated[k] = a;
+            pb.correlated[k] = b;
         };
         let zero = Vec3::<Body>::zero();
         let smooth_gain = if self.config.smooth_measurements {
@@ -598,22 +607,34 @@ impl Estimator {
             1.0
         };
         let (g1, g2) = self.sg.derivative_noise_gains();
-        let sigma_wdot = if self.window_all(HAS_RATES, 1.0) {
-            g1 * u.attitude_rad / self.config.sample_interval_s
+        let (k1, k2) = self.sg.derivative_mean_edge_frames();
+        let (sigma_wdot, edge) = if self.window_all(HAS_RATES, 1.0) {
+            (g1 * u.attitude_rad / self.config.sample_interval_s, k1)
         } else {
-            g2 * u.attitude_rad
+            (g2 * u.attitude_rad, k2)
         };
+        // Always-smoothed attitude noise and smoothed (or not) measurement
+        // noise share one correlation length: the window's when smoothing.
+        let noise_frames = 1.0 / (smooth_gain * smooth_gain);
+        (pl.noise_frames, pb.noise_frames) = (noise_frames, noise_frames);
+        (pl.rate_edge_frames, pb.rate_edge_frames) = (edge, edge);
         let inertia = self.aircraft.inertia_kg_m2();
         for i in 0..3 {
             let mut e = [0.0; 3];
             e[i] = 1.0;
             let e = Vec3::<Body>::from_array(e);
-            add(effect(e * (mass_kg * u.specific_force_mps2 * smooth_gain), zero));
-            add(effect(e * (mass_kg * u.specific_force_bias_mps2), zero));
+            sq(
+                &mut noise,
+                effect(e * (mass_kg * u.specific_force_mps2 * smooth_gain), zero),
+            );
+            slot(i, effect(e * (mass_kg * u.specific_force_bias_mps2), zero));
             let col = inertia.column(i);
-            add(effect(zero, Vec3::new(col[0], col[1], col[2]) * sigma_wdot));
+            sq(
+                &mut rate,
+                effect(zero, Vec3::new(col[0], col[1], col[2]) * sigma_wdot),
+            );
         }
-        add(effect(f_cg * (mass_kg * u.mass_fraction), zero));
+        slot(3, effect(f_cg * (mass_kg * u.mass_fraction), zero));
         // Drag along the air velocity; the rest of the force is lift and
         // side force.
         let alpha = self.value(ALPHA);
@@ -623,20 +644,28 @@ impl Estimator {
         let r_aero = self.aircraft.aero_reference_from_cg();
         let drag_moment = r_aero.cross(&drag);
         let df = u.drag_fraction();
-        add(effect(-(drag * df), -(drag_moment * df)));
+        slot(4, effect(-(drag * df), -(drag_moment * df)));
         let lf = u.lift_fraction();
-        add(effect(
-            -((aero.force_n - drag) * lf),
-            -((aero.moment_n_m - drag_moment) * lf),
-        ));
+        slot(
+            5,
+            effect(
+                -((aero.force_n - drag) * lf),
+                -((aero.moment_n_m - drag_moment) * lf),
+            ),
+        );
         let tf = u.thrust_fraction;
-        add(effect(-(thrust.force_n * tf), -(thrust.moment_n_m * tf)));
-        // The attitude error: its resolution (not reduced by the window)
-        // and its noise after smoothing.
-        let att = u.attitude_rad * (1.0 + smooth_gain * smooth_gain).sqrt();
-        let rot = |m: f64| (1.0 + m * m) * att;
-        add((rot(mu), rot(mu_b)));
-        (var.0.sqrt(), var.1.sqrt())
+        slot(6, effect(-(thrust.force_n * tf), -(thrust.moment_n_m * tf)));
+        // The attitude error: its resolution (not reduced by the window, a
+        // bias over a phase: the attitude changes by less than a
+        // resolution step over seconds of ground roll) and its noise after
+        // smoothing.
+        let rot = |m: f64, a: f64| (1.0 + m * m) * a;
+        slot(7, (rot(mu, u.attitude_rad), rot(mu_b, u.attitude_rad)));
+        let att_noise = u.attitude_rad * smooth_gain;
+        sq(&mut noise, (rot(mu, att_noise), rot(mu_b, att_noise)));
+        (pl.noise, pb.noise) = (noise.0.sqrt(), noise.1.sqrt());
+        (pl.rate_noise, pb.rate_noise) = (rate.0.sqrt(), rate.1.sqrt());
+        (pl, pb)
     }
 
     fn evaluate(&self) -> Estimate {
@@ -791,7 +820,7 @@ impl Estimator {
         let mu = if valid { long / total_n } else { 0.0 };
         let rr = nose.rolling_resistance + nose.rolling_resistance_per_mps * gs;
         let mu_b = if valid { (long - nose_rr) / main_n } else { 0.0 };
-        let (mu_sigma, mu_braking_sigma) = if valid {
+        let (mu_parts, mu_braking_parts) = if valid {
             self.mu_sigmas(
                 mu,
                 mu_b,
@@ -803,8 +832,9 @@ impl Estimator {
                 (&c_rb, c_h, s_h),
             )
         } else {
-            (0.0, 0.0)
+            (SigmaParts::default(), SigmaParts::default())
         };
+        let (mu_sigma, mu_braking_sigma) = (mu_parts.total(), mu_braking_parts.total());
 
         let friction_limited = if valid {
             let flag = |ch: usize| self.centre(ch) == 1.0;
@@ -851,6 +881,8 @@ impl Estimator {
             mu_braking: mu_b,
             mu_longitudinal_sigma: mu_sigma,
             mu_braking_sigma,
+            mu_longitudinal_parts: mu_parts,
+            mu_braking_parts,
             friction_limited,
             tyre_force_body_n: tyre_force,
             tyre_moment_body_n_m: tyre_moment,

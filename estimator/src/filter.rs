@@ -94,6 +94,32 @@ impl SavitzkyGolay {
         let g2 = self.w2[..self.n].iter().map(|w| w * w).sum::<f64>().sqrt();
         (g1, g2)
     }
+    /// How the first and second derivatives' noise averages over a run of
+    /// `N >= len()` consecutive outputs, in frames: the mean's sigma is the
+    /// per-frame sigma times this over `N`. The mean of `N` outputs weights
+    /// input frame `j` by `c_j / N`, `c_j` the sum of the weights that
+    /// reach it; a derivative's weights sum to zero, so the interior frames
+    /// cancel and only the ends are left, `c = P_m` at one end and `-P_m`
+    /// at the other (`P_m` the sum of the first `m` weights). Returns
+    /// `sqrt(2 sum_{m=1}^{n-1} P_m^2) / g` for each derivative, `g` its
+    /// noise gain ([`Self::derivative_noise_gains`]).
+    pub fn derivative_mean_edge_frames(&self) -> (f64, f64) {
+        let (g1, g2) = self.derivative_noise_gains();
+        let edge = |w: &[f64], g: f64| {
+            let mut p = 0.0;
+            let mut ss = 0.0;
+            for wi in &w[..self.n - 1] {
+                p += wi;
+                ss += p * p;
+            }
+            if g > 0.0 {
+                (2.0 * ss).sqrt() / g
+            } else {
+                0.0
+            }
+        };
+        (edge(&self.w1, g1), edge(&self.w2, g2))
+    }
     /// Smoothed value at the centre only (the derivatives skipped).
     pub fn smooth(&self, window: &Window) -> f64 {
         self.w0.iter().zip(window.samples()).map(|(w, y)| w * y).sum()

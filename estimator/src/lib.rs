@@ -29,6 +29,7 @@ pub mod friction_limited;
 pub mod rcam;
 pub mod sample;
 pub mod thrust;
+pub mod uncertainty;
 
 pub use aircraft::{Aircraft, AircraftError, MAX_ENGINES};
 pub use estimator::{estimate_offline, ConfigError, Estimator, EstimatorConfig};

@@ -130,6 +130,15 @@ pub struct Estimate {
     pub mu_longitudinal_sigma: f64,
     /// One-sigma uncertainty of `mu_braking`, from the same sources.
     pub mu_braking_sigma: f64,
+    /// `mu_longitudinal_sigma` split into the parts that do and do not
+    /// average down over the frames of a phase (`mu_longitudinal_sigma^2`
+    /// is their sum of squares); [`crate::uncertainty::mean_sigma`] forms
+    /// the sigma of a phase's mean from them. Zero when not valid.
+    #[serde(default)]
+    pub mu_longitudinal_parts: SigmaParts,
+    /// The same split of `mu_braking_sigma`.
+    #[serde(default)]
+    pub mu_braking_parts: SigmaParts,
     /// Was the braking of this frame limited by the runway's friction (then
     /// `mu_braking` measures the runway), or is `mu_braking` only the
     /// friction used, a lower bound? Decided from the frame's recorded brake
@@ -142,4 +151,74 @@ pub struct Estimate {
     /// Body rates and angular accelerations the step used.
     pub body_rates_radps: Vec3<Body>,
     pub body_angular_accel_radps2: Vec3<Body>,
+}
+
+/// Number of correlated (bias-like) source slots in [`SigmaParts`].
+pub const N_CORRELATED: usize = 16;
+
+/// The correlated sources, by slot of [`SigmaParts::correlated`]: the
+/// estimator's own (0..8) and the calibrated factors' posterior (8..16).
+pub const CORRELATED_SOURCES: [&str; N_CORRELATED] = [
+    "accelerometer bias x",
+    "accelerometer bias y",
+    "accelerometer bias z",
+    "mass",
+    "drag factor",
+    "lift factor",
+    "thrust factor",
+    "attitude resolution",
+    "calibration posterior direction 1",
+    "calibration posterior direction 2",
+    "calibration posterior direction 3",
+    "calibration posterior direction 4",
+    "calibration posterior direction 5",
+    "calibration posterior direction 6",
+    "calibration posterior direction 7",
+    "calibration posterior direction 8",
+];
+
+/// First slot of [`SigmaParts::correlated`] that the self-calibration
+/// fills ([`crate::calibrate::estimate_calibrated`]).
+pub const CALIBRATION_SLOT: usize = 8;
+
+/// One frame's sigma split by how it behaves over the frames of a phase
+/// (docs/estimator.md, "Sigma of a phase's mean"). The frame's sigma is
+/// `sqrt(|correlated|^2 + noise^2 + rate_noise^2)`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct SigmaParts {
+    /// Signed one-sigma effect on mu of each source that is the same in
+    /// every frame of a landing (slots [`CORRELATED_SOURCES`]): the
+    /// accelerometer biases, the mass, the model factors, the attitude
+    /// resolution, and after calibration the factors' posterior along the
+    /// eigenvectors of its covariance (so that the slots are independent
+    /// and `sum_k s_k^2` is `J C J^T`). Over a phase they do not average
+    /// down: the phase's mean carries the mean of each slot.
+    pub correlated: [f64; N_CORRELATED],
+    /// Sigma of the window-smoothed white recorder noise (accelerometer,
+    /// attitude through the tyre-force rotation): over a phase it averages
+    /// down by the frames over the smoothing window's correlation length.
+    pub noise: f64,
+    /// Correlation length of `noise` in frames: `1 / g^2` for white noise
+    /// through the smoothing window of noise gain `g` (1 unsmoothed), so
+    /// `N` frames hold `N_eff = N / noise_frames` independent samples.
+    pub noise_frames: f64,
+    /// Sigma of the noise of the differentiated attitude (or recorded
+    /// rates) through `I w_dot`: the derivative window's weights sum to
+    /// zero, so over a phase only its ends are left (a difference of two
+    /// rates over the phase's duration).
+    pub rate_noise: f64,
+    /// End effect of that derivative window, in frames: over `N >= window`
+    /// frames the mean's sigma is `rate_noise * rate_edge_frames / N`
+    /// ([`crate::filter::SavitzkyGolay::derivative_mean_edge_frames`]).
+    pub rate_edge_frames: f64,
+}
+
+impl SigmaParts {
+    /// The frame's sigma, `sqrt(|correlated|^2 + noise^2 + rate_noise^2)`.
+    pub fn total(&self) -> f64 {
+        (self.correlated.iter().map(|s| s * s).sum::<f64>()
+            + self.noise * self.noise
+            + self.rate_noise * self.rate_noise)
+            .sqrt()
+    }
 }

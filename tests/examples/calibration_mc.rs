@@ -4,8 +4,10 @@
 //! all off at once (normal, sigma 13.5 %, bounded at +-27 %), with and
 //! without calibration. Reports per surface the worst-case and RMS change of
 //! the landing's mean full-braking mu_braking against the correct file and
-//! against the calibrated correct file, and the coverage of the calibrated
-//! sigma.
+//! against the calibrated correct file, and the coverage of the sigma of
+//! the mean (calibrated and not) of the truth's main-gear tyre mu, with the
+//! derived rule (`estimator::uncertainty::mean_sigma`) and the two it
+//! replaces.
 //!
 //! `cargo run --release -p integration-tests --example calibration_mc -- --runs 200`
 //! (options: `--surfaces dry,wet,snow-ice`, `--bound 0.27`, `--seed 9`,
@@ -70,14 +72,66 @@ fn main() {
         let (wu, ru, mu) = stats(&|o| o.change_uncalibrated());
         let (wc, rc, mc) = stats(&|o| o.change_calibrated());
         let (wn, _, _) = stats(&|o| o.nominal_calibrated / o.nominal - 1.0);
-        let cover = |k: f64| {
-            v.iter()
-                .filter(|(_, o)| (o.calibrated - o.nominal).abs() <= k * o.calibrated_sigma)
-                .count() as f64
-                / v.len() as f64
+        // Coverage against the truth's own main-gear tyre mu over full
+        // braking (issue 9's definition: the true mean within the reported
+        // sigma of the mean), for three rules of the sigma of a mean: the
+        // derived one (correlated part kept, noise averaged down), the mean
+        // of the per-frame sigmas (the old rule), and the noise not
+        // averaged down.
+        let cover =
+            |k: f64, est: &dyn Fn(&Outcome) -> (f64, estimator::uncertainty::MeanSigma), rule: usize| {
+                v.iter()
+                    .filter(|(_, o)| {
+                        let (m, ms) = est(o);
+                        let sigma = match rule {
+                            0 => ms.sigma,
+                            1 => ms.mean_frame_sigma,
+                            _ => ms.sigma_correlated.hypot(ms.sigma_noise_per_frame),
+                        };
+                        (m - o.truth_tyre).abs() <= k * sigma
+                    })
+                    .count() as f64
+                    / v.len() as f64
+            };
+        let cal = |o: &Outcome| (o.calibrated, o.calibrated_mean);
+        let unc = |o: &Outcome| (o.perturbed, o.perturbed_mean);
+        let z_rms = |est: &dyn Fn(&Outcome) -> (f64, estimator::uncertainty::MeanSigma)| {
+            (v.iter()
+                .map(|(_, o)| {
+                    let (m, ms) = est(o);
+                    ((m - o.truth_tyre) / ms.sigma).powi(2)
+                })
+                .sum::<f64>()
+                / v.len() as f64)
+                .sqrt()
         };
+        let mean_of = |f: &dyn Fn(&Outcome) -> f64| v.iter().map(|(_, o)| f(o)).sum::<f64>() / v.len() as f64;
+        for (name, est) in [
+            ("calibrated", &cal as &dyn Fn(&Outcome) -> _),
+            ("uncalibrated", &unc),
+        ] {
+            println!(
+                "{surface:>8}: {name:>12} vs the truth's main-gear tyre mu: within 1 / 2 sigma {:.0} / {:.0} % (rms error/sigma {:.2}); old rule (mean per-frame sigma) {:.0} / {:.0} %; noise not averaged {:.0} / {:.0} % | sigma of the mean {:.4} = correlated {:.4} (+) noise {:.4} (per frame {:.4}), mean per-frame sigma {:.4}, N {:.0}, N_eff {:.1}",
+                100.0 * cover(1.0, est, 0),
+                100.0 * cover(2.0, est, 0),
+                z_rms(est),
+                100.0 * cover(1.0, est, 1),
+                100.0 * cover(2.0, est, 1),
+                100.0 * cover(1.0, est, 2),
+                100.0 * cover(2.0, est, 2),
+                mean_of(&|o| est(o).1.sigma),
+                mean_of(&|o| est(o).1.sigma_correlated),
+                mean_of(&|o| est(o).1.sigma_noise),
+                mean_of(&|o| est(o).1.sigma_noise_per_frame),
+                mean_of(&|o| est(o).1.mean_frame_sigma),
+                mean_of(&|o| est(o).1.frames as f64),
+                mean_of(&|o| est(o).1.effective_frames),
+            );
+        }
         // Against the calibrated correct-file estimate: what the data say
-        // whatever the file (the shipped file is not the simulator's truth).
+        // whatever the file (the shipped file is not the simulator's
+        // truth). The recorder's noise and biases are the same in both, so
+        // the sigma over-covers here by construction.
         let (wa, ra, ma) = stats(&|o| o.calibrated / o.nominal_calibrated - 1.0);
         let cover_a = |k: f64| {
             v.iter()
@@ -87,9 +141,10 @@ fn main() {
         };
         let (_, _, tn) = stats(&|o| o.nominal / o.truth - 1.0);
         let (_, _, tc) = stats(&|o| o.nominal_calibrated / o.truth - 1.0);
+        let (_, _, tt) = stats(&|o| o.nominal / o.truth_tyre - 1.0);
         println!(
-            "{surface:>8}: calibrated vs calibrated correct file: worst {:.2} % rms {:.2} % mean {:+.2} %, within 1/2 sigma {:.0} / {:.0} % | correct file vs the truth's mean full-braking mu: uncalibrated {:+.2} %, calibrated {:+.2} %",
-            100.0 * wa, 100.0 * ra, 100.0 * ma, 100.0 * cover_a(1.0), 100.0 * cover_a(2.0), 100.0 * tn, 100.0 * tc
+            "{surface:>8}: calibrated vs calibrated correct file: worst {:.2} % rms {:.2} % mean {:+.2} %, within 1/2 sigma {:.0} / {:.0} % | correct file vs the truth's mean full-braking mu: uncalibrated {:+.2} %, calibrated {:+.2} %; vs its main-gear tyre mu: uncalibrated {:+.2} %",
+            100.0 * wa, 100.0 * ra, 100.0 * ma, 100.0 * cover_a(1.0), 100.0 * cover_a(2.0), 100.0 * tn, 100.0 * tc, 100.0 * tt
         );
         if let Some((i, o)) = v.iter().max_by(|a, b| {
             (a.1.calibrated / a.1.nominal_calibrated - 1.0)
@@ -106,8 +161,8 @@ fn main() {
         }
         let nominal_mean = v.iter().map(|(_, o)| o.nominal).sum::<f64>() / v.len() as f64;
         println!(
-            "{surface:>8}: mean braking mu {nominal_mean:.4} (correct file) | change with the perturbed file: uncalibrated worst {:.2} % rms {:.2} % mean {:+.2} % | calibrated worst {:.2} % rms {:.2} % mean {:+.2} % | correct file, calibration changes it by at most {:.3} % | calibrated change within 1/2 sigma: {:.0} / {:.0} %",
-            100.0 * wu, 100.0 * ru, 100.0 * mu, 100.0 * wc, 100.0 * rc, 100.0 * mc, 100.0 * wn, 100.0 * cover(1.0), 100.0 * cover(2.0)
+            "{surface:>8}: mean braking mu {nominal_mean:.4} (correct file) | change with the perturbed file: uncalibrated worst {:.2} % rms {:.2} % mean {:+.2} % | calibrated worst {:.2} % rms {:.2} % mean {:+.2} % | correct file, calibration changes it by at most {:.3} %",
+            100.0 * wu, 100.0 * ru, 100.0 * mu, 100.0 * wc, 100.0 * rc, 100.0 * mc, 100.0 * wn
         );
     }
 }

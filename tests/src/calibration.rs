@@ -5,6 +5,7 @@
 //! calibration.
 
 use estimator::calibrate::{estimate_calibrated, Calibration, CalibrationConfig, FactorSet};
+use estimator::uncertainty::{mean_sigma, MeanSigma, Mu};
 use estimator::{estimate_offline, Aircraft, Estimate, FdrSample};
 use runway_friction_sim::tyre::Surface;
 use runway_friction_sim::{estimator_config, run_landing, FdrConfig, LandingResult, RunOptions, Scenario};
@@ -67,7 +68,8 @@ impl Perturbation {
 
 /// A landing from the default approach (400 ft, 3 deg, 4 s free roll) on a
 /// built-in surface, Appendix M recorder (8 Hz) with noise, quantisation
-/// and bias when `noise`.
+/// and bias when `noise`; the simulator's truth frames kept (for
+/// [`truth_main_tyre_mu`]).
 pub fn approach_landing(surface: &str, seed: u64, noise: bool) -> (Scenario, RunOptions, LandingResult) {
     approach_landing_with_free_roll(surface, seed, noise, None)
 }
@@ -80,7 +82,7 @@ pub fn approach_landing_with_free_roll(
     noise: bool,
     free_roll_s: Option<f64>,
 ) -> (Scenario, RunOptions, LandingResult) {
-    landing(surface, seed, noise, free_roll_s, false)
+    landing(surface, seed, noise, free_roll_s, true)
 }
 
 fn landing(
@@ -188,19 +190,22 @@ pub fn compare_with_truth(
     }
 }
 
-/// Mean `mu_braking` and mean `mu_braking_sigma` over the valid estimates
-/// in full braking.
+/// Mean `mu_braking` over the valid estimates in full braking, with the
+/// sigma of that mean ([`mean_sigma`]: the correlated part kept, the noise
+/// averaged down) and, for comparison, the rules it replaces.
 pub fn braking_mean(r: &LandingResult, e: &[Estimate]) -> (f64, f64) {
+    let m = braking_mean_sigma(r, e);
+    (m.mean, m.sigma)
+}
+
+/// [`braking_mean`] in full.
+pub fn braking_mean_sigma(r: &LandingResult, e: &[Estimate]) -> MeanSigma {
     let (t0, t1) = (r.summary.full_braking_start_s, r.summary.full_braking_end_s);
-    let sel: Vec<&Estimate> = e
-        .iter()
-        .filter(|e| e.valid && e.time_s >= t0 && e.time_s <= t1)
-        .collect();
-    let n = sel.len() as f64;
-    (
-        sel.iter().map(|e| e.mu_braking).sum::<f64>() / n,
-        sel.iter().map(|e| e.mu_braking_sigma).sum::<f64>() / n,
+    mean_sigma(
+        e.iter().filter(|e| e.valid && e.time_s >= t0 && e.time_s <= t1),
+        Mu::Braking,
     )
+    .expect("valid estimates in full braking")
 }
 
 /// One landing estimated four ways.
@@ -216,8 +221,16 @@ pub struct Outcome {
     /// Perturbed file, calibrated, and its reported sigma.
     pub calibrated: f64,
     pub calibrated_sigma: f64,
+    /// The two means in full ([`braking_mean_sigma`]: the parts, the old
+    /// rules).
+    pub perturbed_mean: MeanSigma,
+    pub calibrated_mean: MeanSigma,
     pub calibration: Calibration,
+    /// The simulator's mean full-braking mu (its summary).
     pub truth: f64,
+    /// The truth's own main-gear tyre coefficient over full braking
+    /// ([`truth_main_tyre_mu`]): what `mu_braking` measures.
+    pub truth_tyre: f64,
     pub perturbation: Perturbation,
 }
 
@@ -230,7 +243,8 @@ impl Outcome {
     }
 }
 
-/// Estimate `r` with the correct and the perturbed file, with and without calibration.
+/// Estimate `r` with the correct and the perturbed file, with and without
+/// calibration (`r` run with its truth kept, as [`approach_landing`] does).
 pub fn evaluate(sc: &Scenario, opts: &RunOptions, r: &LandingResult, p: Perturbation) -> Outcome {
     let ac = Aircraft::default_bizjet();
     let cfg = estimator_config(&ac, sc, opts).expect("config");
@@ -241,17 +255,20 @@ pub fn evaluate(sc: &Scenario, opts: &RunOptions, r: &LandingResult, p: Perturba
     let pac = p.aircraft(&ac);
     let ps = p.samples(&samples);
     let (calibration, prior, calibrated) = estimate_calibrated(&pac, &cfg, &ps, &cal).expect("calibrate");
-    let (perturbed, perturbed_sigma) = braking_mean(r, &prior);
-    let (calibrated, calibrated_sigma) = braking_mean(r, &calibrated);
+    let perturbed_mean = braking_mean_sigma(r, &prior);
+    let calibrated_mean = braking_mean_sigma(r, &calibrated);
     Outcome {
         nominal: braking_mean(r, &nominal).0,
         nominal_calibrated: braking_mean(r, &nominal_cal).0,
-        perturbed,
-        perturbed_sigma,
-        calibrated,
-        calibrated_sigma,
+        perturbed: perturbed_mean.mean,
+        perturbed_sigma: perturbed_mean.sigma,
+        calibrated: calibrated_mean.mean,
+        calibrated_sigma: calibrated_mean.sigma,
+        perturbed_mean,
+        calibrated_mean,
         calibration,
         truth: r.summary.mu_true_mean_full_braking,
+        truth_tyre: truth_main_tyre_mu(r),
         perturbation: p,
     }
 }

@@ -486,6 +486,11 @@ fn prior_sigmas(ac: &Aircraft, cal: &CalibrationConfig) -> [f64; lsq::NP] {
 /// by each factor (the estimator re-run with that factor stepped about its
 /// calibrated value): correlated factors (drag and thrust on the approach)
 /// are then counted with their correlation, not as independent errors.
+/// Each frame's `J` along the eigenvectors of `C` (scaled by the roots of
+/// its eigenvalues) goes into the correlated slots of its
+/// [`crate::sample::SigmaParts`] from [`crate::sample::CALIBRATION_SLOT`]:
+/// the sigma of a phase's mean ([`crate::uncertainty::mean_sigma`]) then
+/// carries `mean(J) C mean(J)^T`.
 pub fn estimate_calibrated(
     aircraft: &Aircraft,
     config: &EstimatorConfig,
@@ -516,6 +521,9 @@ pub fn estimate_calibrated(
             .iter()
             .zip(&run)
             .map(|(e, r)| {
+                if !(e.valid && r.valid) {
+                    return (f64::NAN, f64::NAN);
+                }
                 (
                     (r.mu_longitudinal - e.mu_longitudinal) / k.step(),
                     (r.mu_braking - e.mu_braking) / k.step(),
@@ -524,22 +532,37 @@ pub fn estimate_calibrated(
             .collect();
         jac.push((j, d));
     }
+    // C = V L V^T over the factors used: frame f's J_f V sqrt(L) are its
+    // effects of independent unit errors, stored in the correlated slots
+    // from CALIBRATION_SLOT (so that a phase's mean carries
+    // mean(J) C mean(J)^T, crate::uncertainty) and added to the frame's
+    // sigmas (J C J^T).
+    let m = jac.len();
+    let cov = nalgebra::DMatrix::from_fn(m, m, |a, b| c.covariance[jac[a].0][jac[b].0]);
+    let eig = nalgebra::SymmetricEigen::new(cov);
+    assert!(
+        m <= crate::sample::N_CORRELATED - crate::sample::CALIBRATION_SLOT,
+        "more calibrated factors than correlated slots"
+    );
     for (f, e) in est.iter_mut().enumerate() {
-        let (mut v0, mut v1) = (0.0, 0.0);
-        for (i, di) in &jac {
-            for (j, dj) in &jac {
-                let cij = c.covariance[*i][*j];
-                v0 += di[f].0 * cij * dj[f].0;
-                v1 += di[f].1 * cij * dj[f].1;
+        if !e.valid {
+            continue;
+        }
+        for d in 0..m {
+            let scale = eig.eigenvalues[d].max(0.0).sqrt();
+            let (mut s0, mut s1) = (0.0, 0.0);
+            for (a, (_, da)) in jac.iter().enumerate() {
+                s0 += da[f].0 * eig.eigenvectors[(a, d)];
+                s1 += da[f].1 * eig.eigenvectors[(a, d)];
             }
+            let slot = crate::sample::CALIBRATION_SLOT + d;
+            // A non-finite derivative (a frame valid in one run only)
+            // contributes nothing rather than poison the frame.
+            e.mu_longitudinal_parts.correlated[slot] = if s0.is_finite() { s0 * scale } else { 0.0 };
+            e.mu_braking_parts.correlated[slot] = if s1.is_finite() { s1 * scale } else { 0.0 };
         }
-        // NaN mu (invalid frame) leaves NaN sigmas, as the estimator's.
-        if v0.is_finite() {
-            e.mu_longitudinal_sigma = (e.mu_longitudinal_sigma.powi(2) + v0.max(0.0)).sqrt();
-        }
-        if v1.is_finite() {
-            e.mu_braking_sigma = (e.mu_braking_sigma.powi(2) + v1.max(0.0)).sqrt();
-        }
+        e.mu_longitudinal_sigma = e.mu_longitudinal_parts.total();
+        e.mu_braking_sigma = e.mu_braking_parts.total();
     }
     Ok((c, prior, est))
 }

@@ -1,0 +1,220 @@
+//! The sigma of a phase's mean (a runway third, the full-braking phase)
+//! from the per-frame [`SigmaParts`] (docs/estimator.md, "Sigma of a
+//! phase's mean").
+//!
+//! The per-frame sigma mixes sources that are the same in every frame of a
+//! landing (model factors, mass, biases, attitude resolution, the
+//! calibrated factors' posterior) with recorder noise that is independent
+//! from frame to frame before the filter window correlates it. The mean of
+//! `N` frames keeps the first in full and averages the second down:
+//!
+//! `sigma_mean^2 = |mean_f s_f|^2 + mean_f(noise_f^2) min(1, tau / N)
+//!                 + mean_f(rate_noise_f)^2 min(1, (K / N)^2)`
+//!
+//! with `s_f` the frame's correlated sensitivity vector (slots
+//! [`crate::sample::CORRELATED_SOURCES`]; after calibration its slots
+//! 8.. hold `J_f` along the eigenvectors of the factors' posterior
+//! covariance `C`, so `|mean_f s_f|^2` over those slots is
+//! `mean(J) C mean(J)^T`), `tau = 1 / g^2` the correlation length in frames
+//! of white noise through the smoothing window (`g` its noise gain; 1 when
+//! the measurements are not smoothed), hence `N_eff = N / tau = N g^2`, and
+//! `K` the end effect of a derivative window
+//! ([`crate::filter::SavitzkyGolay::derivative_mean_edge_frames`]); both
+//! are carried by each frame ([`SigmaParts::noise_frames`],
+//! [`SigmaParts::rate_edge_frames`]). The rule assumes the
+//! recorder's noise white before the window (the simulator's is; a real
+//! recorder's quantisation of a slowly varying parameter is not noise but a
+//! bias, and is counted as one: the attitude resolution).
+
+use crate::sample::{Estimate, SigmaParts, N_CORRELATED};
+use serde::Serialize;
+
+/// Which coefficient.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mu {
+    Longitudinal,
+    Braking,
+}
+
+/// The mean of a coefficient over a set of frames and its sigma.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct MeanSigma {
+    pub frames: usize,
+    pub mean: f64,
+    /// The sigma of the mean, `sqrt(correlated^2 + noise^2)`.
+    pub sigma: f64,
+    /// The part that does not average down, `|mean_f s_f|`.
+    pub sigma_correlated: f64,
+    /// The noise part after averaging.
+    pub sigma_noise: f64,
+    /// Effective number of independent frames of the smoothed noise,
+    /// `N_eff = N / tau` (at least 1).
+    pub effective_frames: f64,
+    /// The mean of the per-frame sigmas (the rule this replaces: it takes
+    /// every source as fully correlated), for comparison.
+    pub mean_frame_sigma: f64,
+    /// The noise part not averaged down, `sqrt(mean(noise^2) +
+    /// mean(rate_noise)^2)`, for comparison.
+    pub sigma_noise_per_frame: f64,
+}
+
+fn parts(e: &Estimate, which: Mu) -> (f64, &SigmaParts, f64) {
+    match which {
+        Mu::Longitudinal => (
+            e.mu_longitudinal,
+            &e.mu_longitudinal_parts,
+            e.mu_longitudinal_sigma,
+        ),
+        Mu::Braking => (e.mu_braking, &e.mu_braking_parts, e.mu_braking_sigma),
+    }
+}
+
+/// The mean of `which` over the valid frames of `estimates` and the sigma
+/// of that mean (module docs; the correlation lengths are the frames' own,
+/// averaged). `None` when no frame is valid.
+pub fn mean_sigma<'a>(estimates: impl IntoIterator<Item = &'a Estimate>, which: Mu) -> Option<MeanSigma> {
+    let mut n = 0usize;
+    let (mut sum, mut sum_sigma, mut noise2, mut rate) = (0.0, 0.0, 0.0, 0.0);
+    let (mut tau, mut edge) = (0.0, 0.0);
+    let mut corr = [0.0; N_CORRELATED];
+    for e in estimates.into_iter().filter(|e| e.valid) {
+        let (mu, p, sigma) = parts(e, which);
+        n += 1;
+        sum += mu;
+        sum_sigma += sigma;
+        noise2 += p.noise * p.noise;
+        rate += p.rate_noise;
+        tau += p.noise_frames;
+        edge += p.rate_edge_frames;
+        corr.iter_mut().zip(&p.correlated).for_each(|(c, s)| *c += s);
+    }
+    if n == 0 {
+        return None;
+    }
+    let nf = n as f64;
+    let corr2: f64 = corr.iter().map(|c| (c / nf).powi(2)).sum();
+    let tau = (tau / nf).max(1.0);
+    let noise_var = noise2 / nf * (tau / nf).min(1.0);
+    let rate_var = (rate / nf).powi(2) * (edge / nf / nf).min(1.0).powi(2);
+    let sigma_noise = (noise_var + rate_var).sqrt();
+    let sigma_correlated = corr2.sqrt();
+    Some(MeanSigma {
+        frames: n,
+        mean: sum / nf,
+        sigma: (corr2 + noise_var + rate_var).sqrt(),
+        sigma_correlated,
+        sigma_noise,
+        effective_frames: (nf / tau).max(1.0),
+        mean_frame_sigma: sum_sigma / nf,
+        sigma_noise_per_frame: (noise2 / nf + (rate / nf).powi(2)).sqrt(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frame(mu: f64, corr: f64, noise: f64, rate: f64) -> Estimate {
+        let mut p = SigmaParts::default();
+        p.correlated[3] = corr;
+        p.noise = noise;
+        p.rate_noise = rate;
+        p.noise_frames = 231.0 / 59.0;
+        p.rate_edge_frames = 3.0;
+        Estimate {
+            valid: true,
+            mu_braking: mu,
+            mu_braking_parts: p,
+            mu_braking_sigma: p.total(),
+            ..Estimate::default()
+        }
+    }
+
+    #[test]
+    fn correlated_part_stays_noise_part_averages_down() {
+        // 9 frames at 8 Hz, quadratic: g^2 = 59/231, tau = 3.92 frames.
+        let tau = 231.0 / 59.0;
+        let one = mean_sigma(&[frame(0.3, 0.01, 0.0, 0.0)], Mu::Braking).unwrap();
+        assert!((one.sigma - 0.01).abs() < 1e-15);
+        let many: Vec<Estimate> = (0..400).map(|_| frame(0.3, 0.01, 0.02, 0.02)).collect();
+        let m = mean_sigma(&many, Mu::Braking).unwrap();
+        assert!((m.sigma_correlated - 0.01).abs() < 1e-12, "{m:?}");
+        let expect_noise = (0.02f64.powi(2) * tau / 400.0 + (0.02 * 3.0 / 400.0f64).powi(2)).sqrt();
+        assert!((m.sigma_noise / expect_noise - 1.0).abs() < 1e-12, "{m:?}");
+        assert!(m.sigma < m.mean_frame_sigma / 2.0, "{m:?}");
+        // A single frame keeps its whole noise (the cap).
+        let single = mean_sigma(&[frame(0.3, 0.0, 0.02, 0.0)], Mu::Braking).unwrap();
+        assert!((single.sigma - 0.02).abs() < 1e-15);
+        // Opposite-signed sensitivities cancel in the mean.
+        let pm = [frame(0.3, 0.01, 0.0, 0.0), frame(0.3, -0.01, 0.0, 0.0)];
+        assert!(mean_sigma(&pm, Mu::Braking).unwrap().sigma < 1e-15);
+        let invalid = Estimate::default();
+        assert!(mean_sigma(&[invalid], Mu::Braking).is_none());
+    }
+
+    /// The averaging rule against a direct simulation: white noise through
+    /// the estimator's own smoothing and second-derivative windows.
+    #[test]
+    fn averaging_matches_white_noise_through_the_windows() {
+        use crate::estimator::EstimatorConfig;
+        use crate::filter::{SavitzkyGolay, Window};
+        let cfg = EstimatorConfig::default();
+        let n = cfg.window_samples().unwrap();
+        let sg = SavitzkyGolay::new(n, cfg.sample_interval_s).unwrap();
+        let g = sg.noise_gain();
+        let (g1, g2) = sg.derivative_noise_gains();
+        let (k1, k2) = sg.derivative_mean_edge_frames();
+        let frames = 40;
+        let trials = 4000;
+        let mut state = 12345u64;
+        let mut gauss = || {
+            let mut u = || {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+            };
+            let (u1, u2) = (u(), u());
+            (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+        };
+        let (mut ss0, mut ss1, mut ss2) = (0.0, 0.0, 0.0);
+        for _ in 0..trials {
+            let mut w = Window::new(n);
+            let (mut m0, mut m1, mut m2, mut k) = (0.0, 0.0, 0.0, 0);
+            for _ in 0..frames + n - 1 {
+                w.push(gauss());
+                if w.is_full() {
+                    let (v, d1, d2) = sg.apply(&w);
+                    m0 += v;
+                    m1 += d1;
+                    m2 += d2;
+                    k += 1;
+                }
+            }
+            ss0 += (m0 / k as f64).powi(2);
+            ss1 += (m1 / k as f64).powi(2);
+            ss2 += (m2 / k as f64).powi(2);
+        }
+        let sd0 = (ss0 / trials as f64).sqrt();
+        let sd1 = (ss1 / trials as f64).sqrt();
+        let sd2 = (ss2 / trials as f64).sqrt();
+        // Predicted: per-frame sigmas g, g1 and g2 through the rule.
+        let p0 = g * (1.0 / (g * g) / frames as f64).sqrt();
+        let p1 = g1 * k1 / frames as f64;
+        let p2 = g2 * k2 / frames as f64;
+        assert!(
+            (sd1 / p1 - 1.0).abs() < 0.08,
+            "first derivative: simulated {sd1:.5}, predicted {p1:.5}"
+        );
+        assert!(
+            (sd0 / p0 - 1.0).abs() < 0.08,
+            "smoothed: simulated {sd0:.5}, predicted {p0:.5}"
+        );
+        assert!(
+            (sd2 / p2 - 1.0).abs() < 0.08,
+            "differentiated: simulated {sd2:.5}, predicted {p2:.5}"
+        );
+        // And the old rule (the per-frame sigma) is far off for both.
+        assert!(g > 2.0 * sd0 && g1 > 5.0 * sd1 && g2 > 5.0 * sd2);
+    }
+}
