@@ -12,6 +12,7 @@ use crate::units::Quantity;
 use crate::IngestError;
 use estimator::friction_limited::{self as fl, Evidence};
 use estimator::rcam;
+use estimator::uncertainty::{mean_sigma, Mu};
 use estimator::{estimate_offline, Aircraft, Estimate, EstimatorConfig, FdrSample, RunwayOrientation};
 use serde::Serialize;
 use std::path::Path;
@@ -214,9 +215,19 @@ pub struct ThirdReport {
     pub frames: usize,
     pub valid_frames: usize,
     pub mu_braking_mean: Option<f64>,
-    /// One-sigma of the mean: the estimator's (systematic) sigma and the
-    /// frame scatter over the root of the number of frames, in quadrature.
+    /// One-sigma of the mean over the third's valid frames
+    /// (`estimator::uncertainty::mean_sigma`): the correlated part, which
+    /// is the same in every frame, in full, and the recorder noise averaged
+    /// down over the effective number of independent frames;
+    /// `sqrt(correlated^2 + noise^2)`.
     pub mu_braking_sigma: Option<f64>,
+    /// The two parts of `mu_braking_sigma`.
+    pub mu_braking_sigma_correlated: Option<f64>,
+    pub mu_braking_sigma_noise: Option<f64>,
+    /// Effective number of independent frames of the smoothed noise, `N_eff`.
+    pub mu_braking_effective_frames: Option<f64>,
+    /// The frames' standard deviation (noise and the runway's own variation
+    /// along the third), for information: not part of the sigma.
     pub mu_braking_scatter: Option<f64>,
     pub friction_limited_share: Option<f64>,
     pub friction_limited_evidence: Evidence,
@@ -591,6 +602,9 @@ fn event_report(
             valid_frames: valid.len(),
             mu_braking_mean: None,
             mu_braking_sigma: None,
+            mu_braking_sigma_correlated: None,
+            mu_braking_sigma_noise: None,
+            mu_braking_effective_frames: None,
             mu_braking_scatter: None,
             friction_limited_share: None,
             friction_limited_evidence: evidence,
@@ -601,16 +615,16 @@ fn event_report(
         };
         if !mus.is_empty() {
             let (m, sd) = mean_sd(&mus);
-            let sys = valid
-                .iter()
-                .map(|k| frames[*k].estimate.mu_longitudinal_sigma)
-                .sum::<f64>()
-                / valid.len() as f64;
+            let ms = mean_sigma(valid.iter().map(|k| &frames[*k].estimate), Mu::Braking)
+                .expect("the third has valid frames");
             let limited: Vec<usize> = valid.iter().copied().filter(|k| decisions[*k].limited).collect();
             let share = limited.len() as f64 / valid.len() as f64;
             r.mu_braking_mean = Some(m);
             r.mu_braking_scatter = Some(sd);
-            r.mu_braking_sigma = Some((sys * sys + sd * sd / mus.len() as f64).sqrt());
+            r.mu_braking_sigma = Some(ms.sigma);
+            r.mu_braking_sigma_correlated = Some(ms.sigma_correlated);
+            r.mu_braking_sigma_noise = Some(ms.sigma_noise);
+            r.mu_braking_effective_frames = Some(ms.effective_frames);
             r.friction_limited_share = Some(share);
             let braking = ev.kind.braking() && m >= fl::MIN_MU_BRAKING;
             if braking {
@@ -644,18 +658,13 @@ fn event_report(
         })
         .collect();
     let low_speed = (!low.is_empty()).then(|| {
-        let v: Vec<f64> = low.iter().map(|k| frames[*k].estimate.mu_longitudinal).collect();
-        let (m, sd) = mean_sd(&v);
-        let sys = low
-            .iter()
-            .map(|k| frames[*k].estimate.mu_longitudinal_sigma)
-            .sum::<f64>()
-            / low.len() as f64;
+        let ms = mean_sigma(low.iter().map(|k| &frames[*k].estimate), Mu::Longitudinal)
+            .expect("the band has valid frames");
         LowSpeed {
             band_kt: [5.0, 30.0],
             frames: low.len(),
-            mu_longitudinal_mean: m,
-            mu_longitudinal_sigma: (sys * sys + sd * sd / v.len() as f64).sqrt(),
+            mu_longitudinal_mean: ms.mean,
+            mu_longitudinal_sigma: ms.sigma,
         }
     });
     let t = |k: usize| frames[k].sample.time_s;
@@ -727,7 +736,12 @@ pub fn text_summary(r: &Report) -> String {
         let _ = writeln!(s, "   RWYCC {}", e.rwycc_by_third);
         for t in &e.thirds {
             let mu = match (t.mu_braking_mean, t.mu_braking_sigma) {
-                (Some(m), Some(sg)) => format!("mu_braking {m:.3} +- {sg:.3}"),
+                (Some(m), Some(sg)) => format!(
+                    "mu_braking {m:.3} +- {sg:.3} (correlated {:.3}, noise {:.3} over {:.0} effective frames)",
+                    t.mu_braking_sigma_correlated.unwrap_or(f64::NAN),
+                    t.mu_braking_sigma_noise.unwrap_or(f64::NAN),
+                    t.mu_braking_effective_frames.unwrap_or(f64::NAN)
+                ),
                 _ => "no valid estimate".into(),
             };
             let what = match t.figure {

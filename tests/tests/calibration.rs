@@ -20,8 +20,11 @@
 //!     at once in all four (bounded normal, +-27 %), recorder noise on:
 //!     the calibrated change against the calibrated correct file has an
 //!     rms under 0.8 of the uncalibrated one (measured about 0.6; fails
-//!     when calibration is not applied: then they are equal), and at least
-//!     20 of the 24 lie within two reported sigmas. The large run is the
+//!     when calibration is not applied: then they are equal), at least
+//!     20 of the 24 lie within two reported sigmas of it, and against the
+//!     truth's main-gear tyre mu the coverage of the sigma of the mean
+//!     (`estimator::uncertainty`) is within a binomial tolerance of 68 and
+//!     95 %. The large run is the
 //!     `calibration_mc` example, its figures in docs/estimator.md
 //!     ("Self-calibration").
 //!
@@ -92,6 +95,7 @@ fn correct_and_perturbed_aircraft_files_on_a_wet_approach_landing() {
 #[test]
 fn small_monte_carlo_of_perturbed_files() {
     let (mut ss_uncal, mut ss_cal, mut within, mut n) = (0.0, 0.0, 0, 0);
+    let mut truth_within = [0usize; 2];
     for (i, surface) in ["dry", "wet", "snow-ice"].iter().enumerate() {
         for k in 0..8 {
             let seed = 100 + 10 * i as u64 + k;
@@ -111,6 +115,18 @@ fn small_monte_carlo_of_perturbed_files() {
             if (o.calibrated - o.nominal_calibrated).abs() < 2.0 * o.calibrated_sigma {
                 within += 1;
             }
+            // Against the truth's own main-gear tyre mu (issue 9's coverage).
+            let err = (o.calibrated - o.truth_tyre).abs();
+            truth_within[0] += usize::from(err <= o.calibrated_sigma);
+            truth_within[1] += usize::from(err <= 2.0 * o.calibrated_sigma);
+            // The sigma of the mean is formed from its parts: the noise part
+            // averaged down below its per-frame value.
+            let m = &o.calibrated_mean;
+            assert!(m.sigma_noise < m.sigma_noise_per_frame, "{m:?}");
+            assert!(
+                (m.sigma - m.sigma_correlated.hypot(m.sigma_noise)).abs() < 1e-12,
+                "{m:?}"
+            );
         }
     }
     let (rms_uncal, rms_cal) = ((ss_uncal / n as f64).sqrt(), (ss_cal / n as f64).sqrt());
@@ -126,4 +142,28 @@ fn small_monte_carlo_of_perturbed_files() {
         100.0 * rms_uncal
     );
     assert!(within >= 20, "{within} of {n} within two sigmas");
+    // Binomial tolerance at this size: three binomial sigmas about the
+    // goal (68 % within 1 sigma: 16.3 +- 6.9 of 24; 95 % within 2 sigma:
+    // at least 19.6 of 24). At 24 landings this catches a sigma that is off
+    // by a large factor (zero, half, three times), not the 25 % of the old
+    // mean-of-per-frame-sigma rule:
+    // the noise part is under a tenth of the sigma on these landings
+    // (estimator/tests/uncertainty_mean.rs checks the rule where it is
+    // not). The large run's figures are in docs/estimator.md.
+    let nf = n as f64;
+    let band = |p: f64| 3.0 * (nf * p * (1.0 - p)).sqrt();
+    eprintln!(
+        "against the truth's main-gear tyre mu: {} / {} of {n} within 1 / 2 sigma",
+        truth_within[0], truth_within[1]
+    );
+    assert!(
+        (truth_within[0] as f64 - 0.68 * nf).abs() <= band(0.68),
+        "{} of {n} within one sigma of the truth",
+        truth_within[0]
+    );
+    assert!(
+        truth_within[1] as f64 >= 0.95 * nf - band(0.95),
+        "{} of {n} within two sigmas of the truth",
+        truth_within[1]
+    );
 }
