@@ -166,6 +166,9 @@ impl Calibration {
     }
 }
 
+// Every ground-roll factor has a correlated slot of its own.
+const _: () = assert!(lsq::NF <= crate::sample::N_CORRELATED - crate::sample::CALIBRATION_SLOT);
+
 /// Equation groups (each with its own residual variance).
 pub(crate) const GROUPS: [&str; 6] = [
     "airborne tyre force x (N)",
@@ -540,10 +543,6 @@ pub fn estimate_calibrated(
     let m = jac.len();
     let cov = nalgebra::DMatrix::from_fn(m, m, |a, b| c.covariance[jac[a].0][jac[b].0]);
     let eig = nalgebra::SymmetricEigen::new(cov);
-    assert!(
-        m <= crate::sample::N_CORRELATED - crate::sample::CALIBRATION_SLOT,
-        "more calibrated factors than correlated slots"
-    );
     for (f, e) in est.iter_mut().enumerate() {
         if !e.valid {
             continue;
