@@ -299,6 +299,27 @@ fn put3<F: estimator::frames::Frame>(x: &mut StateVec, i: usize, v: Vec3<F>) {
 fn quat_components(x: &StateVec) -> [f64; 4] {
     [x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]]
 }
+/// `c_nb.euler_angles()`, given the runway-relative roll and pitch of
+/// `c_rb`: on a level runway (the runway-to-NED rotation a pure heading, so
+/// the two matrices' third rows are the same numbers, checked bit for bit)
+/// roll and pitch are those of `c_rb` (nalgebra takes them from the third
+/// row alone) and only the yaw is computed, by nalgebra's formula: the same
+/// bits as the full conversion without its `asin` and one `atan2`.
+fn ned_euler_angles(
+    c_nb: &nalgebra::Rotation3<f64>,
+    c_rb: &nalgebra::Rotation3<f64>,
+    (roll_rw, pitch_rw): (f64, f64),
+) -> (f64, f64, f64) {
+    let same_third_row = (0..3).all(|j| c_nb[(2, j)].to_bits() == c_rb[(2, j)].to_bits());
+    if same_third_row && c_nb[(2, 0)].abs() < 1.0 {
+        let cos_pitch = pitch_rw.cos();
+        let yaw = (c_nb[(1, 0)] / cos_pitch).atan2(c_nb[(0, 0)] / cos_pitch);
+        (roll_rw, pitch_rw, yaw)
+    } else {
+        c_nb.euler_angles()
+    }
+}
+
 fn quat(x: &StateVec) -> UnitQuaternion<f64> {
     UnitQuaternion::new_normalize(Quaternion::new(x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]))
 }
@@ -910,8 +931,8 @@ impl Simulator {
         let qn = quat(x);
         let c_rb: Rotation<Body, Runway> = Rotation::from_matrix_unchecked(qn.to_rotation_matrix());
         let c_nb = self.c_ned_runway.after(&c_rb);
-        let (r_ned, p_ned, y_ned) = c_nb.matrix().euler_angles();
         let (r_rw, p_rw, y_rw) = c_rb.matrix().euler_angles();
+        let (r_ned, p_ned, y_ned) = ned_euler_angles(c_nb.matrix(), c_rb.matrix(), (r_rw, p_rw));
         truth.position_runway_m = pos;
         truth.velocity_runway_mps = vel;
         truth.attitude_runway_quat = [qn.w, qn.i, qn.j, qn.k];

@@ -21,6 +21,8 @@ use serde::Serialize;
 /// Minimum longitudinal speed in the slip-angle denominator: below it the
 /// slip angle is undefined and the lateral force fades out with speed.
 const SLIP_ANGLE_MIN_SPEED_MPS: f64 = 1.0;
+/// Velocity ratio below which [`slip_angle_rad`] is the ratio itself (2^-27).
+pub const SLIP_ANGLE_SMALL_RATIO: f64 = 7.450_580_596_923_828e-9;
 /// Floor on the speed passed to the slip curve (twice the tyre model's
 /// static-regime speed): near standstill the force stays a tyre spring up
 /// to the friction limit (an aircraft at rest stays at rest).
@@ -360,8 +362,20 @@ pub fn kinematic_slip(vx_mps: f64, wheel_surface_speed_mps: f64) -> f64 {
 
 /// Slip angle of the contact point's ground velocity, limited to the tyre
 /// model's domain.
+///
+/// Where the velocity ratio `z = v_y / v_x` is below [`SLIP_ANGLE_SMALL_RATIO`]
+/// (a straight roll without crosswind) the angle is `z` itself:
+/// `atan z = z (1 - z^2/3 + ...)` and `z^2/3 < 2^-55.5` there, under a
+/// third of half the double's relative rounding step, so `z` rounded is
+/// `atan2`'s correctly rounded result or its neighbour (within 1 ulp; exactly
+/// `atan2`'s signed zero when `v_y` is zero), at a division's cost.
 pub fn slip_angle_rad(vx_mps: f64, vy_mps: f64) -> f64 {
-    vy_mps.atan2(vx_mps.abs().max(SLIP_ANGLE_MIN_SPEED_MPS)).clamp(
+    let x = vx_mps.abs().max(SLIP_ANGLE_MIN_SPEED_MPS);
+    if vy_mps.abs() < SLIP_ANGLE_SMALL_RATIO * x {
+        // Far inside the clamp below.
+        return vy_mps / x;
+    }
+    vy_mps.atan2(x).clamp(
         -tyre::cornering::MAX_SLIP_ANGLE_RAD,
         tyre::cornering::MAX_SLIP_ANGLE_RAD,
     )
