@@ -770,7 +770,8 @@ impl Simulator {
     }
 
     /// State derivative at `(t, x)` under `u`; the truth is written to
-    /// `truth_out` when given (the Runge-Kutta stages do not need it); with
+    /// `truth_out` when given (the Runge-Kutta stages do not need it; a
+    /// default sample, whose fields this fills); with
     /// `record` (the truth evaluation) the legs' kinematics, the
     /// aerodynamics and the air state are kept for the next step's first
     /// stage.
@@ -921,13 +922,11 @@ impl Simulator {
         let Some(truth) = truth_out else {
             return dx;
         };
-        // Truth outputs.
-        *truth = TruthSample {
-            time_s: t,
-            mass_kg: ac.mass.mass_kg,
-            gear: gear_truth,
-            ..TruthSample::default()
-        };
+        // Truth outputs (into the caller's default sample: no copy of a
+        // whole sample here).
+        truth.time_s = t;
+        truth.mass_kg = ac.mass.mass_kg;
+        truth.gear = gear_truth;
         let qn = quat(x);
         let c_rb: Rotation<Body, Runway> = Rotation::from_matrix_unchecked(qn.to_rotation_matrix());
         let c_nb = self.c_ned_runway.after(&c_rb);
@@ -1087,11 +1086,12 @@ impl Simulator {
         // The truth evaluation at the step's start computed the legs'
         // kinematics: the mains' as they are, the nose's if the steering
         // has not moved since.
-        let mut kin0 = self.step_start.kinematics;
         if self.step_start.steering_rad.to_bits() != steering.to_bits() {
             let c = Rotation::<Body, Runway>::from_quaternion_wxyz(quat_components(&x0));
-            kin0[NOSE] = self.gear[NOSE].kinematics(&Self::body_state(&x0, &c), steering);
+            self.step_start.kinematics[NOSE] = self.gear[NOSE].kinematics(&Self::body_state(&x0, &c), steering);
+            self.step_start.steering_rad = steering;
         }
+        let kin0 = &self.step_start.kinematics;
         let kin1 = self.leg_kinematics(&xp, steering);
         let gs0 = speed_mps(x0[VEL], x0[VEL + 1]);
         let gs1 = speed_mps(xp[VEL], xp[VEL + 1]);
@@ -1178,7 +1178,7 @@ impl Simulator {
         );
         (omega[NOSE], slip[NOSE]) = (w1, s1);
         mean[NOSE] = (mu_x, mu_y);
-        let u = self.controls;
+        let u = &self.controls;
         // The atmosphere at the CG's height at the step's start.
         // (the truth evaluation at the step's start computed it, at the same state).
         let air = self.step_start.air;
@@ -1192,7 +1192,7 @@ impl Simulator {
         };
         // The first stage is at the step's start, whose leg kinematics
         // (under the same steering) the sub-steps interpolated from.
-        let first = TyreForces::Held(&mean, air, Some(&kin0), self.step_start.aero_under(&u));
+        let first = TyreForces::Held(&mean, air, Some(kin0), self.step_start.aero_under(u));
         let k1 = self.evaluate_with(t, &x0, &u, first, None, None);
         let mut x = x0;
         match self.scenario.landing.rigid_body_integrator {
