@@ -721,8 +721,10 @@ impl Simulator {
         self.controls.steering_rad = if lc.steering_enabled && tr.gear[0].normal_load_n > 0.0 {
             let y = tr.position_runway_m.y();
             let vy = tr.velocity_runway_mps.y();
-            let x_r = self.c_rb(&self.x) * Vec3::<Body>::new(1.0, 0.0, 0.0);
-            let psi = x_r.y().atan2(x_r.x());
+            // The heading in the runway plane: the truth's runway yaw, at
+            // this state (the same angle as `atan2` of the body x axis's
+            // runway components, to rounding).
+            let psi = tr.attitude_runway.yaw_rad;
             let psi_cmd = -((y + STEER_LEAD_S * vy) / STEER_LOOKAHEAD_M).atan();
             let r = tr.body_rates_radps.z();
             let limit = self.aircraft.gear.nose.max_steering_rad
@@ -801,8 +803,12 @@ impl Simulator {
         match tyres {
             TyreForces::Instantaneous => {
                 // Heading in the runway plane (the estimator's along/across axes).
+                // `atan2(y, x).sin_cos()` as `(y, x) / |(y, x)|`, without the
+                // trigonometry (the same to rounding; exactly (0, 1) on the
+                // centre-line heading).
                 let x_r = c * Vec3::<Body>::new(1.0, 0.0, 0.0);
-                let heading_sin_cos = x_r.y().atan2(x_r.x()).sin_cos();
+                let r = (x_r.x() * x_r.x() + x_r.y() * x_r.y()).sqrt();
+                let heading_sin_cos = (x_r.y() / r, x_r.x() / r);
                 for (i, leg) in self.gear.iter().enumerate() {
                     // The surface and the tyres were validated in `new`
                     // (`CombinedCurve::new`).
