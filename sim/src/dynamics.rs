@@ -273,6 +273,9 @@ pub struct Simulator {
     /// Per engine: thrust direction and position from the CG (body axes)
     /// and the spool lag's factor over one step.
     engine_constants: Vec<(Vec3<Body>, Vec3<Body>, f64)>,
+    /// Per engine: the first engine of the same thrust range (type), whose
+    /// Mach lapse lookup it shares within a step.
+    thrust_type: Vec<usize>,
     /// Wheel and antiskid sub-steps per rigid-body step (1: single-rate RK4).
     wheel_substeps: usize,
     /// Each leg's tyre model with its inputs validated (multirate wheels).
@@ -485,6 +488,7 @@ impl Simulator {
             dx_truth: [0.0; NX],
             step_start: StepStart::default(),
             engine_constants: Vec::new(),
+            thrust_type: Vec::new(),
             wheel_substeps,
             curves,
             touchdown_crossing: None,
@@ -506,6 +510,10 @@ impl Simulator {
                     EngineState::spool_factor(e, dt),
                 )
             })
+            .collect();
+        let engines = &sim.aircraft.engines;
+        sim.thrust_type = (0..engines.len())
+            .map(|i| (0..i).find(|&j| engines[j].same_thrust_range(&engines[i])).unwrap_or(i))
             .collect();
         sim.controls.aero_surface_terms = SurfaceTerms::at(
             &sim.aircraft.aero,
@@ -678,6 +686,7 @@ impl Simulator {
         };
         let mut thrust = [0.0; MAX_ENGINES];
         let mut lapse_memo: Option<(u64, f64)> = None;
+        let mut thrust_range = [(0.0, 0.0); MAX_ENGINES];
         let (mut f_t, mut m_t) = (Vec3::<Body>::zero(), Vec3::<Body>::zero());
         for (i, e) in self.aircraft.engines.iter().enumerate() {
             let st = &mut self.engines[i];
@@ -706,7 +715,14 @@ impl Simulator {
                     _ => e.density_lapse(density_ratio),
                 };
                 lapse_memo = Some((exponent, lapse));
-                thrust[i] = st.net_thrust_with_density_lapse(e, tr.mach, lapse);
+                // Engines of one type share the Mach lapse.
+                let first = self.thrust_type[i];
+                thrust_range[i] = if first < i {
+                    thrust_range[first]
+                } else {
+                    e.thrust_range_at_mach(tr.mach)
+                };
+                thrust[i] = st.net_thrust_from(e, lapse, thrust_range[i]);
                 let f = *direction * thrust[i];
                 f_t += f;
                 m_t += position.cross(&f);
@@ -952,9 +968,9 @@ impl Simulator {
         truth.cg_height_m = -pos.z();
         truth.aero_height_m = ad.aero_height_m;
         // `ad.air` is the atmosphere at `ad.height_above_field_m` (the truth
-        // is never evaluated on held air): `pressure_altitude_at` without
-        // evaluating the atmosphere twice.
-        truth.pressure_altitude_m = crate::truth::atmosphere::pressure_altitude_m(ad.air.pressure_pa);
+        // is never evaluated on held air): its pressure altitude without
+        // evaluating the atmosphere twice, nor a `pow`.
+        truth.pressure_altitude_m = self.atmosphere.pressure_altitude_of(&ad.air);
         truth.outside_air_temperature_k = ad.air.temperature_k;
         truth.air_density_kg_m3 = ad.air.density_kg_m3;
         truth.mach = ad.mach;

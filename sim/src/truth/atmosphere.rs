@@ -43,6 +43,9 @@ pub struct AirState {
 pub struct Atmosphere {
     field_pressure_pa: f64,
     field_temperature_k: f64,
+    /// `(field_pressure_pa / SEA_LEVEL_PRESSURE_PA)^(1 / HYDROSTATIC_EXPONENT)`,
+    /// for [`Self::pressure_altitude_of`].
+    field_pressure_root: f64,
 }
 
 /// Standard-atmosphere pressure at a pressure altitude.
@@ -60,9 +63,11 @@ pub fn pressure_altitude_m(pressure_pa: f64) -> f64 {
 
 impl Atmosphere {
     pub fn new(field_pressure_altitude_m: f64, field_temperature_k: f64) -> Self {
+        let field_pressure_pa = standard_pressure_pa(field_pressure_altitude_m);
         Self {
-            field_pressure_pa: standard_pressure_pa(field_pressure_altitude_m),
+            field_pressure_pa,
             field_temperature_k,
+            field_pressure_root: (field_pressure_pa / SEA_LEVEL_PRESSURE_PA).powf(1.0 / HYDROSTATIC_EXPONENT),
         }
     }
 
@@ -82,6 +87,15 @@ impl Atmosphere {
     pub fn pressure_altitude_at(&self, height_m: f64) -> f64 {
         pressure_altitude_m(self.at_height(height_m).pressure_pa)
     }
+
+    /// [`pressure_altitude_m`] of `air`, a state [`Self::at_height`] gave,
+    /// without a `pow`: there `p = p_f (T / T_f)^n`, so
+    /// `(p / p0)^(1/n) = (p_f / p0)^(1/n) T / T_f`, the field's root taken
+    /// once (the same altitude to rounding: 1e-9 m in the test below).
+    pub fn pressure_altitude_of(&self, air: &AirState) -> f64 {
+        SEA_LEVEL_TEMPERATURE_K / LAPSE_RATE_K_PER_M
+            * (1.0 - self.field_pressure_root * (air.temperature_k / self.field_temperature_k))
+    }
 }
 
 #[cfg(test)]
@@ -99,6 +113,21 @@ mod tests {
         assert!((h.pressure_pa - 84_307.0).abs() < 20.0, "{}", h.pressure_pa);
         assert!((h.density_kg_m3 - 1.0556).abs() < 5e-4);
         assert!((a.pressure_altitude_at(1524.0) - 1524.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn pressure_altitude_of_a_state_is_that_of_its_pressure() {
+        for (field_pa_m, oat_k) in [(0.0, 288.15), (400.0, 250.0), (1600.0, 310.0)] {
+            let a = Atmosphere::new(field_pa_m, oat_k);
+            for h in [-2.0, 0.0, 3.5, 120.0, 1500.0] {
+                let s = a.at_height(h);
+                let d = a.pressure_altitude_of(&s) - pressure_altitude_m(s.pressure_pa);
+                assert!(d.abs() < 1e-9, "field {field_pa_m} m, {oat_k} K, height {h} m: {d}");
+            }
+            // Another day's state reads differently: the identity is this profile's.
+            let other = Atmosphere::new(field_pa_m + 300.0, oat_k).at_height(0.0);
+            assert!((a.pressure_altitude_of(&other) - pressure_altitude_m(other.pressure_pa)).abs() > 1.0);
+        }
     }
 
     #[test]

@@ -61,9 +61,29 @@ impl EngineSpec {
 
     /// [`Self::forward_thrust_n`] with [`Self::density_lapse`] evaluated already.
     pub fn forward_thrust_with_density_lapse(&self, spool: f64, mach: f64, density_lapse: f64) -> f64 {
-        let idle = self.idle_thrust_n * self.idle_lapse_mach.eval(mach);
-        let max = self.max_thrust_n * self.max_lapse_mach.eval(mach);
+        Self::forward_thrust_from(spool, density_lapse, self.thrust_range_at_mach(mach))
+    }
+
+    /// Idle and maximum forward thrust at `mach`, before the density lapse
+    /// (the Mach lapse tables looked up).
+    pub fn thrust_range_at_mach(&self, mach: f64) -> (f64, f64) {
+        (
+            self.idle_thrust_n * self.idle_lapse_mach.eval(mach),
+            self.max_thrust_n * self.max_lapse_mach.eval(mach),
+        )
+    }
+
+    /// Forward thrust from [`Self::thrust_range_at_mach`] and [`Self::density_lapse`].
+    pub fn forward_thrust_from(spool: f64, density_lapse: f64, (idle, max): (f64, f64)) -> f64 {
         density_lapse * (idle + spool.clamp(0.0, 1.0) * (max - idle))
+    }
+
+    /// Same [`Self::thrust_range_at_mach`] at every Mach (engines of one type).
+    pub fn same_thrust_range(&self, other: &Self) -> bool {
+        self.idle_thrust_n.to_bits() == other.idle_thrust_n.to_bits()
+            && self.max_thrust_n.to_bits() == other.max_thrust_n.to_bits()
+            && self.idle_lapse_mach == other.idle_lapse_mach
+            && self.max_lapse_mach == other.max_lapse_mach
     }
 
     /// Unit thrust direction in body axes.
@@ -135,7 +155,13 @@ impl EngineState {
 
     /// [`Self::net_thrust_n`] with [`EngineSpec::density_lapse`] evaluated already.
     pub fn net_thrust_with_density_lapse(&self, spec: &EngineSpec, mach: f64, density_lapse: f64) -> f64 {
-        let fwd = spec.forward_thrust_with_density_lapse(self.spool, mach, density_lapse);
+        self.net_thrust_from(spec, density_lapse, spec.thrust_range_at_mach(mach))
+    }
+
+    /// [`Self::net_thrust_with_density_lapse`] with the Mach lapse looked up
+    /// already ([`EngineSpec::thrust_range_at_mach`]).
+    pub fn net_thrust_from(&self, spec: &EngineSpec, density_lapse: f64, range: (f64, f64)) -> f64 {
+        let fwd = EngineSpec::forward_thrust_from(self.spool, density_lapse, range);
         let d = self.reverser.position;
         fwd * ((1.0 - d) - d * spec.reverse_efficiency)
     }
