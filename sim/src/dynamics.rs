@@ -1117,15 +1117,10 @@ impl Simulator {
         let kin1 = self.leg_kinematics(&xp, steering);
         let gs0 = speed_mps(x0[VEL], x0[VEL + 1]);
         let gs1 = speed_mps(xp[VEL], xp[VEL + 1]);
-        let surface = &self.scenario.runway.surface;
         let rolling = |k: &LegKinematics, i: usize| {
             if k.normal_load_n > 0.0 {
-                tyre::rolling_resistance_validated(
-                    surface,
-                    &self.gear[i].tyre,
-                    speed_mps(k.vx_mps, k.vy_mps),
-                    k.normal_load_n,
-                )
+                self.curves[i]
+                    .rolling_resistance(speed_mps(k.vx_mps, k.vy_mps), k.normal_load_n)
                 .map(|r| r.total())
                 .unwrap_or(0.0)
             } else {

@@ -271,7 +271,7 @@ impl GearLeg {
             };
             let rr = match curve {
                 None => tyre::rolling_resistance(surface, &self.tyre, speed, n),
-                Some(_) => tyre::rolling_resistance_validated(surface, &self.tyre, speed, n),
+                Some(curve) => curve.rolling_resistance(speed, n),
             }
             .map(|r| r.total())
             .unwrap_or(0.0);

@@ -143,6 +143,8 @@ pub struct CombinedCurve {
     curve: super::braking::SlipCurve,
     /// `1 / tan(PEAK_SLIP_ANGLE_RAD)`.
     inv_tan_peak: f64,
+    /// The same tyre's rolling resistance on the same surface.
+    rolling: super::RollingConstants,
 }
 
 /// Combined coefficients and the longitudinal slope.
@@ -165,7 +167,18 @@ impl CombinedCurve {
             scale: surface.mu_ref * pressure_factor(tyre),
             curve: THESIS_SLIP_CURVE,
             inv_tan_peak: 1.0 / PEAK_SLIP_ANGLE_RAD.tan(),
+            rolling: super::RollingConstants::new(surface, tyre),
         })
+    }
+
+    /// Rolling resistance of this tyre on this surface
+    /// ([`super::rolling_resistance`], its factors computed once).
+    pub(crate) fn rolling_resistance(
+        &self,
+        speed_mps: f64,
+        load_n: f64,
+    ) -> Result<super::RollingResistance, InvalidParameter> {
+        self.rolling.resistance(speed_mps, load_n)
     }
 
     /// Normalised braking curve `f(s, V)` and `df/ds`.

@@ -30,7 +30,7 @@ pub use braking::{braking_coefficient, BrakingFriction, BrakingRegime};
 pub use cornering::{
     combined_coefficients, lateral_coefficient, CombinedCurve, CombinedFriction, CombinedWithSlope,
 };
-pub(crate) use rolling::rolling_resistance_validated;
+pub(crate) use rolling::RollingConstants;
 pub use rolling::{rolling_resistance, RollingResistance};
 pub use surface::{Surface, UnknownSurface};
 

@@ -87,30 +87,63 @@ pub(crate) fn rolling_resistance_validated(
     speed_mps: f64,
     load_n: f64,
 ) -> Result<RollingResistance, InvalidParameter> {
-    check_dynamic_inputs(speed_mps, load_n)?;
-    if load_n <= 0.0 {
-        return Ok(RollingResistance::default());
-    }
-    let main = Tyre::MAIN_GEAR;
-    let size_ratio = (main.width_m * main.diameter_m) / (tyre.width_m * tyre.diameter_m);
-    let carcass = (CARCASS_K0_PER_CBRT_N + CARCASS_K1_PER_CBRT_N_PER_MPS * speed_mps)
-        * cube_root(load_n * size_ratio)
-        * (ATMOSPHERIC_PRESSURE_PA / tyre.inflation_pressure_pa);
+    RollingConstants::new(surface, tyre).resistance(speed_mps, load_n)
+}
 
-    // A layer deeper than the tyre radius would submerge the axle: cap it.
-    let depth_m = surface.contaminant_depth_m.min(tyre.radius_m());
-    let contaminant = if depth_m > 0.0 {
-        let dynamic_pressure_pa = 0.5 * surface.contaminant_density_kg_m3 * speed_mps * speed_mps;
-        let wetted_chord_m = 2.0 * (tyre.diameter_m * depth_m).sqrt();
-        let drag_n = dynamic_pressure_pa
-            * tyre.width_m
-            * (DISPLACEMENT_DRAG_COEFFICIENT * depth_m
-                + CONTAMINANT_SKIN_FRICTION_COEFFICIENT * wetted_chord_m);
-        drag_n / load_n
-    } else {
-        0.0
-    };
-    Ok(RollingResistance { carcass, contaminant })
+/// The load- and speed-independent factors of [`rolling_resistance`] for
+/// one validated tyre on one validated surface, computed once (the
+/// simulator's legs evaluate the resistance several times per step): the
+/// formulas' own products, so [`Self::resistance`] gives the same bits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct RollingConstants {
+    /// Main-gear tyre size over this tyre's (width x diameter).
+    size_ratio: f64,
+    /// Atmospheric over inflation pressure.
+    pressure_ratio: f64,
+    /// Half the contaminant density (kg/m^3).
+    half_density_kg_m3: f64,
+    width_m: f64,
+    /// `C_disp depth + C_f wetted chord` (m); `None` without a layer.
+    drag_length_m: Option<f64>,
+}
+
+impl RollingConstants {
+    pub(crate) fn new(surface: &Surface, tyre: &Tyre) -> Self {
+        let main = Tyre::MAIN_GEAR;
+        // A layer deeper than the tyre radius would submerge the axle: cap it.
+        let depth_m = surface.contaminant_depth_m.min(tyre.radius_m());
+        Self {
+            size_ratio: (main.width_m * main.diameter_m) / (tyre.width_m * tyre.diameter_m),
+            pressure_ratio: ATMOSPHERIC_PRESSURE_PA / tyre.inflation_pressure_pa,
+            half_density_kg_m3: 0.5 * surface.contaminant_density_kg_m3,
+            width_m: tyre.width_m,
+            drag_length_m: (depth_m > 0.0).then(|| {
+                let wetted_chord_m = 2.0 * (tyre.diameter_m * depth_m).sqrt();
+                DISPLACEMENT_DRAG_COEFFICIENT * depth_m + CONTAMINANT_SKIN_FRICTION_COEFFICIENT * wetted_chord_m
+            }),
+        }
+    }
+
+    /// The resistance at ground speed `speed_mps` under `load_n` (the input
+    /// checks of [`rolling_resistance`]).
+    pub(crate) fn resistance(&self, speed_mps: f64, load_n: f64) -> Result<RollingResistance, InvalidParameter> {
+        check_dynamic_inputs(speed_mps, load_n)?;
+        if load_n <= 0.0 {
+            return Ok(RollingResistance::default());
+        }
+        let carcass = (CARCASS_K0_PER_CBRT_N + CARCASS_K1_PER_CBRT_N_PER_MPS * speed_mps)
+            * cube_root(load_n * self.size_ratio)
+            * self.pressure_ratio;
+        let contaminant = match self.drag_length_m {
+            Some(length_m) => {
+                let dynamic_pressure_pa = self.half_density_kg_m3 * speed_mps * speed_mps;
+                let drag_n = dynamic_pressure_pa * self.width_m * length_m;
+                drag_n / load_n
+            }
+            None => 0.0,
+        };
+        Ok(RollingResistance { carcass, contaminant })
+    }
 }
 
 /// Cube root of a positive finite `x` to within 2 ulp of `f64::cbrt`, in a
