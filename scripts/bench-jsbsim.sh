@@ -11,10 +11,3 @@ scripts/setup.sh
 cargo build --release --quiet -p runway-friction-sim --example landing_speed
 exe="${CARGO_TARGET_DIR:-target}/release/examples/landing_speed"
 .venv/bin/python tests/bench/bench_jsbsim.py "$exe" "${1:-5}" ${2:+"$2"} ${3:+"$3"}
-# tests/bench/bench_jsbsim.py labels every multirate rigid body "RK4"; the
-# method actually used (Ralston's RK2 by default, `landing.rigid_body_integrator`):
-"$exe" 1 --surface wet ${2:+--rate "$2"} ${3:+--substeps "$3"} | .venv/bin/python -c '
-import json, sys
-s = json.load(sys.stdin)
-m = "single-rate RK4" if s["wheel_substeps"] == 1 else s["rigid_body_integrator"]
-print("rigid-body method of our landing:", m)'

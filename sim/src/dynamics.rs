@@ -252,6 +252,9 @@ pub struct Simulator {
     aero_reference: Vec3<Body>,
     gravity_runway: Vec3<Runway>,
     c_ned_runway: Rotation<Runway, Ned>,
+    /// The runway heading (in [-pi, pi)) when the runway is level: the NED
+    /// attitude is then the runway attitude turned by it.
+    level_runway_heading_rad: Option<f64>,
     atmosphere: Atmosphere,
     dt: f64,
     step_index: u64,
@@ -302,25 +305,26 @@ fn put3<F: estimator::frames::Frame>(x: &mut StateVec, i: usize, v: Vec3<F>) {
 fn quat_components(x: &StateVec) -> [f64; 4] {
     [x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]]
 }
-/// `c_nb.euler_angles()`, given the runway-relative roll and pitch of
-/// `c_rb`: on a level runway (the runway-to-NED rotation a pure heading, so
-/// the two matrices' third rows are the same numbers, checked bit for bit)
-/// roll and pitch are those of `c_rb` (nalgebra takes them from the third
-/// row alone) and only the yaw is computed, by nalgebra's formula: the same
-/// bits as the full conversion without its `asin` and one `atan2`.
-fn ned_euler_angles(
-    c_nb: &nalgebra::Rotation3<f64>,
-    c_rb: &nalgebra::Rotation3<f64>,
-    (roll_rw, pitch_rw): (f64, f64),
-) -> (f64, f64, f64) {
-    let same_third_row = (0..3).all(|j| c_nb[(2, j)].to_bits() == c_rb[(2, j)].to_bits());
-    if same_third_row && c_nb[(2, 0)].abs() < 1.0 {
-        let cos_pitch = pitch_rw.cos();
-        let yaw = (c_nb[(1, 0)] / cos_pitch).atan2(c_nb[(0, 0)] / cos_pitch);
-        (roll_rw, pitch_rw, yaw)
-    } else {
-        c_nb.euler_angles()
+/// NED Euler angles from the runway-relative ones on a level runway
+/// (`heading_rad` the runway's, in [-pi, pi)): the runway-to-NED rotation is
+/// then a pure heading about the vertical, so roll and pitch are the same
+/// angles and the yaw is the runway yaw plus the runway heading, wrapped to
+/// [-pi, pi] as `atan2` gives it (the full conversion's angles to rounding,
+/// without its matrix product, `asin`, `cos` and two `atan2`; checked
+/// against it in `tests::level_runway_euler_angles_are_the_full_conversion`).
+fn level_runway_ned_euler((roll, pitch, yaw_runway): (f64, f64, f64), heading_rad: f64) -> (f64, f64, f64) {
+    let mut yaw = yaw_runway + heading_rad;
+    if yaw > std::f64::consts::PI {
+        yaw -= std::f64::consts::TAU;
+    } else if yaw < -std::f64::consts::PI {
+        yaw += std::f64::consts::TAU;
     }
+    (roll, pitch, yaw)
+}
+
+/// A runway heading in [-pi, pi).
+fn wrap_heading_rad(h: f64) -> f64 {
+    (h + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
 }
 
 fn quat(x: &StateVec) -> UnitQuaternion<f64> {
@@ -458,6 +462,9 @@ impl Simulator {
         x[QUAT..QUAT + 4].copy_from_slice(&[q.w, q.i, q.j, q.k]);
         let dt = 1.0 / lc.step_rate_hz;
         let wheel_substeps = lc.wheel_substeps as usize;
+        let orientation = &scenario.runway.orientation;
+        let level_runway_heading_rad =
+            (orientation.gradient_rad == 0.0).then(|| wrap_heading_rad(orientation.heading_rad));
         let mut sim = Self {
             aircraft,
             scenario,
@@ -472,6 +479,7 @@ impl Simulator {
             aero_reference: Vec3::zero(),
             gravity_runway,
             c_ned_runway,
+            level_runway_heading_rad,
             atmosphere,
             dt,
             step_index: 0,
@@ -513,7 +521,11 @@ impl Simulator {
             .collect();
         let engines = &sim.aircraft.engines;
         sim.thrust_type = (0..engines.len())
-            .map(|i| (0..i).find(|&j| engines[j].same_thrust_range(&engines[i])).unwrap_or(i))
+            .map(|i| {
+                (0..i)
+                    .find(|&j| engines[j].same_thrust_range(&engines[i]))
+                    .unwrap_or(i)
+            })
             .collect();
         sim.controls.aero_surface_terms = SurfaceTerms::at(
             &sim.aircraft.aero,
@@ -951,9 +963,13 @@ impl Simulator {
         truth.gear = gear_truth;
         let qn = quat(x);
         let c_rb: Rotation<Body, Runway> = Rotation::from_matrix_unchecked(qn.to_rotation_matrix());
-        let c_nb = self.c_ned_runway.after(&c_rb);
-        let (r_rw, p_rw, y_rw) = c_rb.matrix().euler_angles();
-        let (r_ned, p_ned, y_ned) = ned_euler_angles(c_nb.matrix(), c_rb.matrix(), (r_rw, p_rw));
+        let runway_euler = c_rb.matrix().euler_angles();
+        let (r_rw, p_rw, y_rw) = runway_euler;
+        let (r_ned, p_ned, y_ned) = match self.level_runway_heading_rad {
+            // Away from the +-90 deg pitch singularity (there the full conversion's own branch).
+            Some(h) if c_rb.matrix()[(2, 0)].abs() < 1.0 => level_runway_ned_euler(runway_euler, h),
+            _ => self.c_ned_runway.after(&c_rb).matrix().euler_angles(),
+        };
         truth.position_runway_m = pos;
         truth.velocity_runway_mps = vel;
         truth.attitude_runway_quat = [qn.w, qn.i, qn.j, qn.k];
@@ -1110,7 +1126,8 @@ impl Simulator {
         // has not moved since.
         if self.step_start.steering_rad.to_bits() != steering.to_bits() {
             let c = Rotation::<Body, Runway>::from_quaternion_wxyz(quat_components(&x0));
-            self.step_start.kinematics[NOSE] = self.gear[NOSE].kinematics(&Self::body_state(&x0, &c), steering);
+            self.step_start.kinematics[NOSE] =
+                self.gear[NOSE].kinematics(&Self::body_state(&x0, &c), steering);
             self.step_start.steering_rad = steering;
         }
         let kin0 = &self.step_start.kinematics;
@@ -1121,8 +1138,8 @@ impl Simulator {
             if k.normal_load_n > 0.0 {
                 self.curves[i]
                     .rolling_resistance(speed_mps(k.vx_mps, k.vy_mps), k.normal_load_n)
-                .map(|r| r.total())
-                .unwrap_or(0.0)
+                    .map(|r| r.total())
+                    .unwrap_or(0.0)
             } else {
                 0.0
             }
@@ -1402,4 +1419,56 @@ impl Simulator {
 /// Rotate a runway-axis vector into NED (helper for users of the truth).
 pub fn runway_to_ned(orientation: &estimator::RunwayOrientation, v: Vec3<Runway>) -> Vec3<Ned> {
     orientation.runway_to_ned() * v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use estimator::frames::EulerAngles;
+
+    /// On a level runway the NED Euler angles from the runway ones equal
+    /// the full conversion's to rounding, over attitudes and runway
+    /// headings all round (the yaw wrap included); a sloped runway is not
+    /// a pure heading (the shortcut would be wrong there, and is not used).
+    #[test]
+    fn level_runway_euler_angles_are_the_full_conversion() {
+        let mut worst = 0.0_f64;
+        for heading_deg in [-180.0, -135.0, 0.0, 17.0, 90.0, 179.9, 270.0, 359.0] {
+            let orientation = estimator::frames::RunwayOrientation {
+                heading_rad: f64::to_radians(heading_deg),
+                gradient_rad: 0.0,
+            };
+            let c_nr = orientation.runway_to_ned();
+            let h = wrap_heading_rad(orientation.heading_rad);
+            for (roll, pitch, yaw) in [
+                (0.0, 0.05, 0.0),
+                (0.1, -0.2, 3.0),
+                (-0.3, 0.4, -3.1),
+                (0.02, 1.2, 1.0),
+            ] {
+                let c_rb: Rotation<Body, Runway> = EulerAngles::new(roll, pitch, yaw).body_to::<Runway>();
+                let full = c_nr.after(&c_rb).matrix().euler_angles();
+                let fast = level_runway_ned_euler(c_rb.matrix().euler_angles(), h);
+                let d_yaw = (fast.2 - full.2 + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                    - std::f64::consts::PI;
+                worst = worst
+                    .max((fast.0 - full.0).abs())
+                    .max((fast.1 - full.1).abs())
+                    .max(d_yaw.abs());
+                assert!(
+                    (-std::f64::consts::PI..=std::f64::consts::PI).contains(&fast.2),
+                    "{fast:?}"
+                );
+            }
+        }
+        assert!(worst < 1e-14, "{worst}");
+        let sloped = estimator::frames::RunwayOrientation {
+            heading_rad: 0.3,
+            gradient_rad: 0.01,
+        };
+        let c_rb: Rotation<Body, Runway> = EulerAngles::new(0.0, 0.05, 0.0).body_to::<Runway>();
+        let full = sloped.runway_to_ned().after(&c_rb).matrix().euler_angles();
+        let fast = level_runway_ned_euler(c_rb.matrix().euler_angles(), sloped.heading_rad);
+        assert!((fast.1 - full.1).abs() > 5e-3, "{fast:?} {full:?}");
+    }
 }

@@ -397,3 +397,31 @@ pub fn speed_mps(vx_mps: f64, vy_mps: f64) -> f64 {
 pub fn tyre_curve_speed_mps(vx_mps: f64, vy_mps: f64) -> f64 {
     speed_mps(vx_mps, vy_mps).max(TYRE_CURVE_MIN_SPEED_MPS)
 }
+
+#[cfg(test)]
+mod slip_angle_tests {
+    use super::*;
+
+    /// Below the small-ratio threshold the ratio is `atan2` within 1 ulp
+    /// (and its signed zero exactly); above it `atan2` itself.
+    #[test]
+    fn small_slip_angles_are_the_velocity_ratio_to_one_ulp() {
+        for vx in [-60.0, -3.0, 0.4, 1.0, 7.5, 51.3] {
+            let x = f64::abs(vx).max(SLIP_ANGLE_MIN_SPEED_MPS);
+            let mut z = 1e-30;
+            while z < SLIP_ANGLE_SMALL_RATIO {
+                for vy in [z * x, -z * x] {
+                    let (fast, exact) = (slip_angle_rad(vx, vy), vy.atan2(x));
+                    let ulp = f64::EPSILON * exact.abs();
+                    assert!((fast - exact).abs() <= ulp, "{vx} {vy}: {fast} vs {exact}");
+                }
+                z *= 1.37;
+            }
+            for vy in [0.0, -0.0] {
+                assert_eq!(slip_angle_rad(vx, vy).to_bits(), vy.atan2(x).to_bits());
+            }
+            let vy = 2.0 * SLIP_ANGLE_SMALL_RATIO * x;
+            assert_eq!(slip_angle_rad(vx, vy), vy.atan2(x));
+        }
+    }
+}

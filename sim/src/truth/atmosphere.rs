@@ -122,7 +122,10 @@ mod tests {
             for h in [-2.0, 0.0, 3.5, 120.0, 1500.0] {
                 let s = a.at_height(h);
                 let d = a.pressure_altitude_of(&s) - pressure_altitude_m(s.pressure_pa);
-                assert!(d.abs() < 1e-9, "field {field_pa_m} m, {oat_k} K, height {h} m: {d}");
+                assert!(
+                    d.abs() < 1e-9,
+                    "field {field_pa_m} m, {oat_k} K, height {h} m: {d}"
+                );
             }
             // Another day's state reads differently: the identity is this profile's.
             let other = Atmosphere::new(field_pa_m + 300.0, oat_k).at_height(0.0);

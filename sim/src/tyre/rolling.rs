@@ -119,14 +119,19 @@ impl RollingConstants {
             width_m: tyre.width_m,
             drag_length_m: (depth_m > 0.0).then(|| {
                 let wetted_chord_m = 2.0 * (tyre.diameter_m * depth_m).sqrt();
-                DISPLACEMENT_DRAG_COEFFICIENT * depth_m + CONTAMINANT_SKIN_FRICTION_COEFFICIENT * wetted_chord_m
+                DISPLACEMENT_DRAG_COEFFICIENT * depth_m
+                    + CONTAMINANT_SKIN_FRICTION_COEFFICIENT * wetted_chord_m
             }),
         }
     }
 
     /// The resistance at ground speed `speed_mps` under `load_n` (the input
     /// checks of [`rolling_resistance`]).
-    pub(crate) fn resistance(&self, speed_mps: f64, load_n: f64) -> Result<RollingResistance, InvalidParameter> {
+    pub(crate) fn resistance(
+        &self,
+        speed_mps: f64,
+        load_n: f64,
+    ) -> Result<RollingResistance, InvalidParameter> {
         check_dynamic_inputs(speed_mps, load_n)?;
         if load_n <= 0.0 {
             return Ok(RollingResistance::default());
