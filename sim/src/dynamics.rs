@@ -279,6 +279,10 @@ pub struct Simulator {
     /// Per engine: the first engine of the same thrust range (type), whose
     /// Mach lapse lookup it shares within a step.
     thrust_type: Vec<usize>,
+    /// Per engine: the first engine of the same density exponent, whose
+    /// density lapse it shares; and those first engines.
+    lapse_type: Vec<usize>,
+    lapse_leaders: Vec<usize>,
     /// Wheel and antiskid sub-steps per rigid-body step (1: single-rate RK4).
     wheel_substeps: usize,
     /// Each leg's tyre model with its inputs validated (multirate wheels).
@@ -497,6 +501,8 @@ impl Simulator {
             step_start: StepStart::default(),
             engine_constants: Vec::new(),
             thrust_type: Vec::new(),
+            lapse_type: Vec::new(),
+            lapse_leaders: Vec::new(),
             wheel_substeps,
             curves,
             touchdown_crossing: None,
@@ -527,6 +533,13 @@ impl Simulator {
                     .unwrap_or(i)
             })
             .collect();
+        let same_exponent = |a: usize, b: usize| {
+            engines[a].density_exponent.to_bits() == engines[b].density_exponent.to_bits()
+        };
+        sim.lapse_type = (0..engines.len())
+            .map(|i| (0..i).find(|&j| same_exponent(j, i)).unwrap_or(i))
+            .collect();
+        sim.lapse_leaders = (0..engines.len()).filter(|&i| sim.lapse_type[i] == i).collect();
         sim.controls.aero_surface_terms = SurfaceTerms::at(
             &sim.aircraft.aero,
             sim.scenario.landing.flap_rad,
@@ -697,7 +710,15 @@ impl Simulator {
             None => 0.0,
         };
         let mut thrust = [0.0; MAX_ENGINES];
-        let mut lapse_memo: Option<(u64, f64)> = None;
+        // The density lapse once per exponent, in a loop of its own (a
+        // memo inside the engine loop let the compiler speculate the `pow`
+        // for every engine).
+        let mut lapse = [0.0; MAX_ENGINES];
+        if lc.thrust_enabled {
+            for &j in &self.lapse_leaders {
+                lapse[j] = self.aircraft.engines[j].density_lapse(density_ratio);
+            }
+        }
         let mut thrust_range = [(0.0, 0.0); MAX_ENGINES];
         let (mut f_t, mut m_t) = (Vec3::<Body>::zero(), Vec3::<Body>::zero());
         for (i, e) in self.aircraft.engines.iter().enumerate() {
@@ -720,13 +741,7 @@ impl Simulator {
             };
             st.update_with_spool_factor(e, throttle, reverse_selected, dt_actuators, k);
             if lc.thrust_enabled {
-                // Engines of one exponent share the density lapse.
-                let exponent = e.density_exponent.to_bits();
-                let lapse = match lapse_memo {
-                    Some((x, l)) if x == exponent => l,
-                    _ => e.density_lapse(density_ratio),
-                };
-                lapse_memo = Some((exponent, lapse));
+                let lapse = lapse[self.lapse_type[i]];
                 // Engines of one type share the Mach lapse.
                 let first = self.thrust_type[i];
                 thrust_range[i] = if first < i {
