@@ -932,6 +932,7 @@ impl Simulator {
                         body_rates_radps: omega,
                         height_m: ad.aero_height_m,
                         surfaces: u.surfaces,
+                        wind_axes_sin_cos: Some(ad.wind_axes_sin_cos),
                     },
                     &u.aero_surface_terms,
                 )

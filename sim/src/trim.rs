@@ -46,6 +46,7 @@ fn residual(
                 elevator_rad: elevator,
                 ..Surfaces::default()
             },
+            wind_axes_sin_cos: None,
         },
     );
     let sigma = air.density_kg_m3 / crate::truth::atmosphere::SEA_LEVEL_DENSITY_KG_M3;

@@ -136,6 +136,11 @@ pub struct AeroInputs {
     /// Height of the aerodynamic reference point above the runway.
     pub height_m: f64,
     pub surfaces: Surfaces,
+    /// `[alpha, beta].sin_cos()` when the caller has them from the air
+    /// velocity's components (the simulator's air data: the same angles'
+    /// sines and cosines to rounding, without the trigonometry); `None`:
+    /// computed from `alpha_rad` and `beta_rad`.
+    pub wind_axes_sin_cos: Option<[(f64, f64); 2]>,
 }
 
 /// Control-surface deflections (rad); zero is the neutral the tables are
@@ -250,9 +255,7 @@ pub fn coefficients_with(
 /// Rotate a wind-axis vector into body axes: `C_body_wind = Ry(-alpha) Rz(beta)`,
 /// whose first column (the wind x axis) is the air velocity's direction
 /// `(cos a cos b, sin b, sin a cos b)`.
-fn wind_to_body(alpha_rad: f64, beta_rad: f64, v: [f64; 3]) -> Vec3<Body> {
-    let (sa, ca) = alpha_rad.sin_cos();
-    let (sb, cb) = beta_rad.sin_cos();
+fn wind_to_body((sa, ca): (f64, f64), (sb, cb): (f64, f64), v: [f64; 3]) -> Vec3<Body> {
     Vec3::new(
         ca * cb * v[0] - ca * sb * v[1] - sa * v[2],
         sb * v[0] + cb * v[1],
@@ -284,7 +287,10 @@ pub fn aero_forces_with(
     let c = coefficients_with(t, r, s, terms);
     let qs = 0.5 * s.air_density_kg_m3 * s.true_airspeed_mps * s.true_airspeed_mps * r.wing_area_m2;
     // Wind axes: drag along -x, side force along +y, lift along -z.
-    let force = wind_to_body(s.alpha_rad, s.beta_rad, [-qs * c.cd, qs * c.cy, -qs * c.cl]);
+    let [sin_cos_alpha, sin_cos_beta] = s
+        .wind_axes_sin_cos
+        .unwrap_or_else(|| [s.alpha_rad.sin_cos(), s.beta_rad.sin_cos()]);
+    let force = wind_to_body(sin_cos_alpha, sin_cos_beta, [-qs * c.cd, qs * c.cy, -qs * c.cl]);
     let about_arp = Vec3::<Body>::new(
         qs * r.wing_span_m * c.c_roll,
         qs * r.mean_chord_m * c.c_pitch,
