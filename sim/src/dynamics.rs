@@ -1243,45 +1243,27 @@ impl Simulator {
         // The first stage is at the step's start, whose leg kinematics
         // (under the same steering) the sub-steps interpolated from.
         let first = TyreForces::Held(&mean, air, Some(kin0), self.step_start.aero_under(u));
-        let k1 = self.evaluate_with(t, &x0, &u, first, None, None);
+        let k1 = self.evaluate_with(t, &x0, u, first, None, None);
         let mut x = x0;
         match self.scenario.landing.rigid_body_integrator {
             RigidBodyIntegrator::Rk4 => {
-                let k2 = self.evaluate_with(
-                    t + 0.5 * big_h,
-                    &axpy(&x0, &k1, 0.5 * big_h),
-                    &u,
-                    held,
-                    None,
-                    None,
-                );
-                let k3 = self.evaluate_with(
-                    t + 0.5 * big_h,
-                    &axpy(&x0, &k2, 0.5 * big_h),
-                    &u,
-                    held,
-                    None,
-                    None,
-                );
-                let k4 = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), &u, held, None, None);
+                let k2 =
+                    self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k1, 0.5 * big_h), u, held, None, None);
+                let k3 =
+                    self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k2, 0.5 * big_h), u, held, None, None);
+                let k4 = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), u, held, None, None);
                 for i in 0..WHEEL {
                     x[i] += big_h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
                 }
             }
             RigidBodyIntegrator::Rk3 => {
                 // Ralston's third-order method (nodes 0, 1/2, 3/4).
-                let k2 = self.evaluate_with(
-                    t + 0.5 * big_h,
-                    &axpy(&x0, &k1, 0.5 * big_h),
-                    &u,
-                    held,
-                    None,
-                    None,
-                );
+                let k2 =
+                    self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k1, 0.5 * big_h), u, held, None, None);
                 let k3 = self.evaluate_with(
                     t + 0.75 * big_h,
                     &axpy(&x0, &k2, 0.75 * big_h),
-                    &u,
+                    u,
                     held,
                     None,
                     None,
@@ -1293,8 +1275,7 @@ impl Simulator {
             RigidBodyIntegrator::Rk2 => {
                 // Ralston's second-order method (nodes 0, 2/3).
                 let c2 = 2.0 / 3.0;
-                let k2 =
-                    self.evaluate_with(t + c2 * big_h, &axpy(&x0, &k1, c2 * big_h), &u, held, None, None);
+                let k2 = self.evaluate_with(t + c2 * big_h, &axpy(&x0, &k1, c2 * big_h), u, held, None, None);
                 for i in 0..WHEEL {
                     x[i] += big_h * (0.25 * k1[i] + 0.75 * k2[i]);
                 }
