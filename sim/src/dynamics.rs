@@ -252,6 +252,9 @@ pub struct Simulator {
     aero_reference: Vec3<Body>,
     gravity_runway: Vec3<Runway>,
     c_ned_runway: Rotation<Runway, Ned>,
+    /// The runway heading (in [-pi, pi)) when the runway is level: the NED
+    /// attitude is then the runway attitude turned by it.
+    level_runway_heading_rad: Option<f64>,
     atmosphere: Atmosphere,
     dt: f64,
     step_index: u64,
@@ -273,6 +276,13 @@ pub struct Simulator {
     /// Per engine: thrust direction and position from the CG (body axes)
     /// and the spool lag's factor over one step.
     engine_constants: Vec<(Vec3<Body>, Vec3<Body>, f64)>,
+    /// Per engine: the first engine of the same thrust range (type), whose
+    /// Mach lapse lookup it shares within a step.
+    thrust_type: Vec<usize>,
+    /// Per engine: the first engine of the same density exponent, whose
+    /// density lapse it shares; and those first engines.
+    lapse_type: Vec<usize>,
+    lapse_leaders: Vec<usize>,
     /// Wheel and antiskid sub-steps per rigid-body step (1: single-rate RK4).
     wheel_substeps: usize,
     /// Each leg's tyre model with its inputs validated (multirate wheels).
@@ -299,6 +309,28 @@ fn put3<F: estimator::frames::Frame>(x: &mut StateVec, i: usize, v: Vec3<F>) {
 fn quat_components(x: &StateVec) -> [f64; 4] {
     [x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]]
 }
+/// NED Euler angles from the runway-relative ones on a level runway
+/// (`heading_rad` the runway's, in [-pi, pi)): the runway-to-NED rotation is
+/// then a pure heading about the vertical, so roll and pitch are the same
+/// angles and the yaw is the runway yaw plus the runway heading, wrapped to
+/// [-pi, pi] as `atan2` gives it (the full conversion's angles to rounding,
+/// without its matrix product, `asin`, `cos` and two `atan2`; checked
+/// against it in `tests::level_runway_euler_angles_are_the_full_conversion`).
+fn level_runway_ned_euler((roll, pitch, yaw_runway): (f64, f64, f64), heading_rad: f64) -> (f64, f64, f64) {
+    let mut yaw = yaw_runway + heading_rad;
+    if yaw > std::f64::consts::PI {
+        yaw -= std::f64::consts::TAU;
+    } else if yaw < -std::f64::consts::PI {
+        yaw += std::f64::consts::TAU;
+    }
+    (roll, pitch, yaw)
+}
+
+/// A runway heading in [-pi, pi).
+fn wrap_heading_rad(h: f64) -> f64 {
+    (h + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+}
+
 fn quat(x: &StateVec) -> UnitQuaternion<f64> {
     UnitQuaternion::new_normalize(Quaternion::new(x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]))
 }
@@ -434,6 +466,9 @@ impl Simulator {
         x[QUAT..QUAT + 4].copy_from_slice(&[q.w, q.i, q.j, q.k]);
         let dt = 1.0 / lc.step_rate_hz;
         let wheel_substeps = lc.wheel_substeps as usize;
+        let orientation = &scenario.runway.orientation;
+        let level_runway_heading_rad =
+            (orientation.gradient_rad == 0.0).then(|| wrap_heading_rad(orientation.heading_rad));
         let mut sim = Self {
             aircraft,
             scenario,
@@ -448,6 +483,7 @@ impl Simulator {
             aero_reference: Vec3::zero(),
             gravity_runway,
             c_ned_runway,
+            level_runway_heading_rad,
             atmosphere,
             dt,
             step_index: 0,
@@ -464,6 +500,9 @@ impl Simulator {
             dx_truth: [0.0; NX],
             step_start: StepStart::default(),
             engine_constants: Vec::new(),
+            thrust_type: Vec::new(),
+            lapse_type: Vec::new(),
+            lapse_leaders: Vec::new(),
             wheel_substeps,
             curves,
             touchdown_crossing: None,
@@ -486,6 +525,21 @@ impl Simulator {
                 )
             })
             .collect();
+        let engines = &sim.aircraft.engines;
+        sim.thrust_type = (0..engines.len())
+            .map(|i| {
+                (0..i)
+                    .find(|&j| engines[j].same_thrust_range(&engines[i]))
+                    .unwrap_or(i)
+            })
+            .collect();
+        let same_exponent = |a: usize, b: usize| {
+            engines[a].density_exponent.to_bits() == engines[b].density_exponent.to_bits()
+        };
+        sim.lapse_type = (0..engines.len())
+            .map(|i| (0..i).find(|&j| same_exponent(j, i)).unwrap_or(i))
+            .collect();
+        sim.lapse_leaders = (0..engines.len()).filter(|&i| sim.lapse_type[i] == i).collect();
         sim.controls.aero_surface_terms = SurfaceTerms::at(
             &sim.aircraft.aero,
             sim.scenario.landing.flap_rad,
@@ -656,7 +710,16 @@ impl Simulator {
             None => 0.0,
         };
         let mut thrust = [0.0; MAX_ENGINES];
-        let mut lapse_memo: Option<(u64, f64)> = None;
+        // The density lapse once per exponent, in a loop of its own (a
+        // memo inside the engine loop let the compiler speculate the `pow`
+        // for every engine).
+        let mut lapse = [0.0; MAX_ENGINES];
+        if lc.thrust_enabled {
+            for &j in &self.lapse_leaders {
+                lapse[j] = self.aircraft.engines[j].density_lapse(density_ratio);
+            }
+        }
+        let mut thrust_range = [(0.0, 0.0); MAX_ENGINES];
         let (mut f_t, mut m_t) = (Vec3::<Body>::zero(), Vec3::<Body>::zero());
         for (i, e) in self.aircraft.engines.iter().enumerate() {
             let st = &mut self.engines[i];
@@ -678,14 +741,15 @@ impl Simulator {
             };
             st.update_with_spool_factor(e, throttle, reverse_selected, dt_actuators, k);
             if lc.thrust_enabled {
-                // Engines of one exponent share the density lapse.
-                let exponent = e.density_exponent.to_bits();
-                let lapse = match lapse_memo {
-                    Some((x, l)) if x == exponent => l,
-                    _ => e.density_lapse(density_ratio),
+                let lapse = lapse[self.lapse_type[i]];
+                // Engines of one type share the Mach lapse.
+                let first = self.thrust_type[i];
+                thrust_range[i] = if first < i {
+                    thrust_range[first]
+                } else {
+                    e.thrust_range_at_mach(tr.mach)
                 };
-                lapse_memo = Some((exponent, lapse));
-                thrust[i] = st.net_thrust_with_density_lapse(e, tr.mach, lapse);
+                thrust[i] = st.net_thrust_from(e, lapse, thrust_range[i]);
                 let f = *direction * thrust[i];
                 f_t += f;
                 m_t += position.cross(&f);
@@ -700,8 +764,10 @@ impl Simulator {
         self.controls.steering_rad = if lc.steering_enabled && tr.gear[0].normal_load_n > 0.0 {
             let y = tr.position_runway_m.y();
             let vy = tr.velocity_runway_mps.y();
-            let x_r = self.c_rb(&self.x) * Vec3::<Body>::new(1.0, 0.0, 0.0);
-            let psi = x_r.y().atan2(x_r.x());
+            // The heading in the runway plane: the truth's runway yaw, at
+            // this state (the same angle as `atan2` of the body x axis's
+            // runway components, to rounding).
+            let psi = tr.attitude_runway.yaw_rad;
             let psi_cmd = -((y + STEER_LEAD_S * vy) / STEER_LOOKAHEAD_M).atan();
             let r = tr.body_rates_radps.z();
             let limit = self.aircraft.gear.nose.max_steering_rad
@@ -749,7 +815,8 @@ impl Simulator {
     }
 
     /// State derivative at `(t, x)` under `u`; the truth is written to
-    /// `truth_out` when given (the Runge-Kutta stages do not need it); with
+    /// `truth_out` when given (the Runge-Kutta stages do not need it; a
+    /// default sample, whose fields this fills); with
     /// `record` (the truth evaluation) the legs' kinematics, the
     /// aerodynamics and the air state are kept for the next step's first
     /// stage.
@@ -779,8 +846,12 @@ impl Simulator {
         match tyres {
             TyreForces::Instantaneous => {
                 // Heading in the runway plane (the estimator's along/across axes).
+                // `atan2(y, x).sin_cos()` as `(y, x) / |(y, x)|`, without the
+                // trigonometry (the same to rounding; exactly (0, 1) on the
+                // centre-line heading).
                 let x_r = c * Vec3::<Body>::new(1.0, 0.0, 0.0);
-                let heading_sin_cos = x_r.y().atan2(x_r.x()).sin_cos();
+                let r = (x_r.x() * x_r.x() + x_r.y() * x_r.y()).sqrt();
+                let heading_sin_cos = (x_r.y() / r, x_r.x() / r);
                 for (i, leg) in self.gear.iter().enumerate() {
                     // The surface and the tyres were validated in `new`
                     // (`CombinedCurve::new`).
@@ -861,6 +932,7 @@ impl Simulator {
                         body_rates_radps: omega,
                         height_m: ad.aero_height_m,
                         surfaces: u.surfaces,
+                        wind_axes_sin_cos: Some(ad.wind_axes_sin_cos),
                     },
                     &u.aero_surface_terms,
                 )
@@ -900,18 +972,20 @@ impl Simulator {
         let Some(truth) = truth_out else {
             return dx;
         };
-        // Truth outputs.
-        *truth = TruthSample {
-            time_s: t,
-            mass_kg: ac.mass.mass_kg,
-            gear: gear_truth,
-            ..TruthSample::default()
-        };
+        // Truth outputs (into the caller's default sample: no copy of a
+        // whole sample here).
+        truth.time_s = t;
+        truth.mass_kg = ac.mass.mass_kg;
+        truth.gear = gear_truth;
         let qn = quat(x);
         let c_rb: Rotation<Body, Runway> = Rotation::from_matrix_unchecked(qn.to_rotation_matrix());
-        let c_nb = self.c_ned_runway.after(&c_rb);
-        let (r_ned, p_ned, y_ned) = c_nb.matrix().euler_angles();
-        let (r_rw, p_rw, y_rw) = c_rb.matrix().euler_angles();
+        let runway_euler = c_rb.matrix().euler_angles();
+        let (r_rw, p_rw, y_rw) = runway_euler;
+        let (r_ned, p_ned, y_ned) = match self.level_runway_heading_rad {
+            // Away from the +-90 deg pitch singularity (there the full conversion's own branch).
+            Some(h) if c_rb.matrix()[(2, 0)].abs() < 1.0 => level_runway_ned_euler(runway_euler, h),
+            _ => self.c_ned_runway.after(&c_rb).matrix().euler_angles(),
+        };
         truth.position_runway_m = pos;
         truth.velocity_runway_mps = vel;
         truth.attitude_runway_quat = [qn.w, qn.i, qn.j, qn.k];
@@ -926,9 +1000,9 @@ impl Simulator {
         truth.cg_height_m = -pos.z();
         truth.aero_height_m = ad.aero_height_m;
         // `ad.air` is the atmosphere at `ad.height_above_field_m` (the truth
-        // is never evaluated on held air): `pressure_altitude_at` without
-        // evaluating the atmosphere twice.
-        truth.pressure_altitude_m = crate::truth::atmosphere::pressure_altitude_m(ad.air.pressure_pa);
+        // is never evaluated on held air): its pressure altitude without
+        // evaluating the atmosphere twice, nor a `pow`.
+        truth.pressure_altitude_m = self.atmosphere.pressure_altitude_of(&ad.air);
         truth.outside_air_temperature_k = ad.air.temperature_k;
         truth.air_density_kg_m3 = ad.air.density_kg_m3;
         truth.mach = ad.mach;
@@ -1066,25 +1140,22 @@ impl Simulator {
         // The truth evaluation at the step's start computed the legs'
         // kinematics: the mains' as they are, the nose's if the steering
         // has not moved since.
-        let mut kin0 = self.step_start.kinematics;
         if self.step_start.steering_rad.to_bits() != steering.to_bits() {
             let c = Rotation::<Body, Runway>::from_quaternion_wxyz(quat_components(&x0));
-            kin0[NOSE] = self.gear[NOSE].kinematics(&Self::body_state(&x0, &c), steering);
+            self.step_start.kinematics[NOSE] =
+                self.gear[NOSE].kinematics(&Self::body_state(&x0, &c), steering);
+            self.step_start.steering_rad = steering;
         }
+        let kin0 = &self.step_start.kinematics;
         let kin1 = self.leg_kinematics(&xp, steering);
         let gs0 = speed_mps(x0[VEL], x0[VEL + 1]);
         let gs1 = speed_mps(xp[VEL], xp[VEL + 1]);
-        let surface = &self.scenario.runway.surface;
         let rolling = |k: &LegKinematics, i: usize| {
             if k.normal_load_n > 0.0 {
-                tyre::rolling_resistance_validated(
-                    surface,
-                    &self.gear[i].tyre,
-                    speed_mps(k.vx_mps, k.vy_mps),
-                    k.normal_load_n,
-                )
-                .map(|r| r.total())
-                .unwrap_or(0.0)
+                self.curves[i]
+                    .rolling_resistance(speed_mps(k.vx_mps, k.vy_mps), k.normal_load_n)
+                    .map(|r| r.total())
+                    .unwrap_or(0.0)
             } else {
                 0.0
             }
@@ -1157,7 +1228,7 @@ impl Simulator {
         );
         (omega[NOSE], slip[NOSE]) = (w1, s1);
         mean[NOSE] = (mu_x, mu_y);
-        let u = self.controls;
+        let u = &self.controls;
         // The atmosphere at the CG's height at the step's start.
         // (the truth evaluation at the step's start computed it, at the same state).
         let air = self.step_start.air;
@@ -1171,46 +1242,28 @@ impl Simulator {
         };
         // The first stage is at the step's start, whose leg kinematics
         // (under the same steering) the sub-steps interpolated from.
-        let first = TyreForces::Held(&mean, air, Some(&kin0), self.step_start.aero_under(&u));
-        let k1 = self.evaluate_with(t, &x0, &u, first, None, None);
+        let first = TyreForces::Held(&mean, air, Some(kin0), self.step_start.aero_under(u));
+        let k1 = self.evaluate_with(t, &x0, u, first, None, None);
         let mut x = x0;
         match self.scenario.landing.rigid_body_integrator {
             RigidBodyIntegrator::Rk4 => {
-                let k2 = self.evaluate_with(
-                    t + 0.5 * big_h,
-                    &axpy(&x0, &k1, 0.5 * big_h),
-                    &u,
-                    held,
-                    None,
-                    None,
-                );
-                let k3 = self.evaluate_with(
-                    t + 0.5 * big_h,
-                    &axpy(&x0, &k2, 0.5 * big_h),
-                    &u,
-                    held,
-                    None,
-                    None,
-                );
-                let k4 = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), &u, held, None, None);
+                let k2 =
+                    self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k1, 0.5 * big_h), u, held, None, None);
+                let k3 =
+                    self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k2, 0.5 * big_h), u, held, None, None);
+                let k4 = self.evaluate_with(t + big_h, &axpy(&x0, &k3, big_h), u, held, None, None);
                 for i in 0..WHEEL {
                     x[i] += big_h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
                 }
             }
             RigidBodyIntegrator::Rk3 => {
                 // Ralston's third-order method (nodes 0, 1/2, 3/4).
-                let k2 = self.evaluate_with(
-                    t + 0.5 * big_h,
-                    &axpy(&x0, &k1, 0.5 * big_h),
-                    &u,
-                    held,
-                    None,
-                    None,
-                );
+                let k2 =
+                    self.evaluate_with(t + 0.5 * big_h, &axpy(&x0, &k1, 0.5 * big_h), u, held, None, None);
                 let k3 = self.evaluate_with(
                     t + 0.75 * big_h,
                     &axpy(&x0, &k2, 0.75 * big_h),
-                    &u,
+                    u,
                     held,
                     None,
                     None,
@@ -1222,8 +1275,7 @@ impl Simulator {
             RigidBodyIntegrator::Rk2 => {
                 // Ralston's second-order method (nodes 0, 2/3).
                 let c2 = 2.0 / 3.0;
-                let k2 =
-                    self.evaluate_with(t + c2 * big_h, &axpy(&x0, &k1, c2 * big_h), &u, held, None, None);
+                let k2 = self.evaluate_with(t + c2 * big_h, &axpy(&x0, &k1, c2 * big_h), u, held, None, None);
                 for i in 0..WHEEL {
                     x[i] += big_h * (0.25 * k1[i] + 0.75 * k2[i]);
                 }
@@ -1364,4 +1416,56 @@ impl Simulator {
 /// Rotate a runway-axis vector into NED (helper for users of the truth).
 pub fn runway_to_ned(orientation: &estimator::RunwayOrientation, v: Vec3<Runway>) -> Vec3<Ned> {
     orientation.runway_to_ned() * v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use estimator::frames::EulerAngles;
+
+    /// On a level runway the NED Euler angles from the runway ones equal
+    /// the full conversion's to rounding, over attitudes and runway
+    /// headings all round (the yaw wrap included); a sloped runway is not
+    /// a pure heading (the shortcut would be wrong there, and is not used).
+    #[test]
+    fn level_runway_euler_angles_are_the_full_conversion() {
+        let mut worst = 0.0_f64;
+        for heading_deg in [-180.0, -135.0, 0.0, 17.0, 90.0, 179.9, 270.0, 359.0] {
+            let orientation = estimator::frames::RunwayOrientation {
+                heading_rad: f64::to_radians(heading_deg),
+                gradient_rad: 0.0,
+            };
+            let c_nr = orientation.runway_to_ned();
+            let h = wrap_heading_rad(orientation.heading_rad);
+            for (roll, pitch, yaw) in [
+                (0.0, 0.05, 0.0),
+                (0.1, -0.2, 3.0),
+                (-0.3, 0.4, -3.1),
+                (0.02, 1.2, 1.0),
+            ] {
+                let c_rb: Rotation<Body, Runway> = EulerAngles::new(roll, pitch, yaw).body_to::<Runway>();
+                let full = c_nr.after(&c_rb).matrix().euler_angles();
+                let fast = level_runway_ned_euler(c_rb.matrix().euler_angles(), h);
+                let d_yaw = (fast.2 - full.2 + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                    - std::f64::consts::PI;
+                worst = worst
+                    .max((fast.0 - full.0).abs())
+                    .max((fast.1 - full.1).abs())
+                    .max(d_yaw.abs());
+                assert!(
+                    (-std::f64::consts::PI..=std::f64::consts::PI).contains(&fast.2),
+                    "{fast:?}"
+                );
+            }
+        }
+        assert!(worst < 1e-14, "{worst}");
+        let sloped = estimator::frames::RunwayOrientation {
+            heading_rad: 0.3,
+            gradient_rad: 0.01,
+        };
+        let c_rb: Rotation<Body, Runway> = EulerAngles::new(0.0, 0.05, 0.0).body_to::<Runway>();
+        let full = sloped.runway_to_ned().after(&c_rb).matrix().euler_angles();
+        let fast = level_runway_ned_euler(c_rb.matrix().euler_angles(), sloped.heading_rad);
+        assert!((fast.1 - full.1).abs() > 5e-3, "{fast:?} {full:?}");
+    }
 }
