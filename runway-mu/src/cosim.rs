@@ -7,27 +7,41 @@
 //! implements the same trait ([`FrictionEstimator`], from the simulator
 //! library) so a run can compare the two.
 
+use estimator::friction_limited::{Evidence, FrictionLimited};
 use estimator::{Estimate, EstimatorConfig, FdrSample, GearEstimate};
-use runway_friction_fmi_master::{CoSimFmu, FmiVersion, MasterError, VarHandle};
+use runway_friction_fmi_master::{Causality, CoSimFmu, FmiVersion, MasterError, VarHandle, VarType};
 use runway_friction_sim::landing::BoxError;
 use runway_friction_sim::FrictionEstimator;
 use std::path::Path;
 
 /// Boolean inputs in the order [`fmu_inputs`] returns them.
-pub const BOOL_INPUTS: [&str; 6] = [
+pub const BOOL_INPUTS: [&str; N_BOOL_INPUTS] = [
     "body_rates_available",
     "brake_pressure_available",
     "on_ground",
     "on_ground_known",
     "height_above_runway_available",
     "ext_aero_available",
+    "antiskid_active",
+    "antiskid_active_known",
+    "wheel_speeds_available",
 ];
+/// How many Boolean inputs [`fmu_inputs`] returns.
+pub const N_BOOL_INPUTS: usize = 9;
 
 /// One recorder frame as the FMU's inputs: the Real inputs in the order of
 /// [`REAL_INPUTS`] and the Boolean ones in the order of [`BOOL_INPUTS`] (SI).
-pub fn fmu_inputs(s: &FdrSample) -> ([f64; N_REAL_INPUTS], [bool; 6]) {
+///
+/// Every field of [`FdrSample`] the FMU has an input for is passed. What the
+/// recorder did not record (an `Option` that is `None`) goes in as its
+/// availability flag set false, with 0 in the value (the FMU then ignores
+/// the value, exactly as the in-process estimator ignores a `None`). The
+/// gross mass is passed as recorded: 0 means not recorded to the FMU, which
+/// then uses its `aircraft_mass`.
+pub fn fmu_inputs(s: &FdrSample) -> ([f64; N_REAL_INPUTS], [bool; N_BOOL_INPUTS]) {
     let ext = s.external_aero.unwrap_or_default();
     let brakes = s.brake_pressure_pa.unwrap_or([0.0; 2]);
+    let wheels = s.main_wheel_speed_mps.unwrap_or([0.0; 2]);
     let f = s.specific_force_body_mps2;
     let w = s.body_rates_radps.unwrap_or_default();
     let reals = [
@@ -62,6 +76,10 @@ pub fn fmu_inputs(s: &FdrSample) -> ([f64; N_REAL_INPUTS], [bool; 6]) {
         ext.moment_body_n_m.x(),
         ext.moment_body_n_m.y(),
         ext.moment_body_n_m.z(),
+        s.elevator_rad,
+        s.stabiliser_rad,
+        wheels[0],
+        wheels[1],
     ];
     let flags = [
         s.body_rates_radps.is_some(),
@@ -70,12 +88,15 @@ pub fn fmu_inputs(s: &FdrSample) -> ([f64; N_REAL_INPUTS], [bool; 6]) {
         s.on_ground.is_some(),
         s.height_above_runway_m.is_some(),
         s.external_aero.is_some(),
+        s.antiskid_active.unwrap_or(false),
+        s.antiskid_active.is_some(),
+        s.main_wheel_speed_mps.is_some(),
     ];
     (reals, flags)
 }
 
-/// Real inputs in the order [`FmuEstimator`] writes them.
-pub const REAL_INPUTS: [&str; 33] = [
+/// Real inputs in the order [`fmu_inputs`] returns them (FMU variable names).
+pub const REAL_INPUTS: [&str; N_REAL_INPUTS] = [
     "specific_force_x",
     "specific_force_y",
     "specific_force_z",
@@ -107,14 +128,17 @@ pub const REAL_INPUTS: [&str; 33] = [
     "ext_aero_moment_x",
     "ext_aero_moment_y",
     "ext_aero_moment_z",
-    "estimate_time",
-    "mu_sigma",
+    "elevator",
+    "stabiliser",
+    "wheel_speed_left",
+    "wheel_speed_right",
 ];
-/// How many of [`REAL_INPUTS`] are inputs (the last two are outputs read
-/// alongside: they share the handle array to keep the step allocation-free).
-pub const N_REAL_INPUTS: usize = 31;
+/// How many Real inputs [`fmu_inputs`] returns.
+pub const N_REAL_INPUTS: usize = 35;
 
-const REAL_OUTPUTS: [&str; 15] = [
+/// Real outputs [`FmuEstimator`] reads back after every step, in the order
+/// `step_fmu` unpacks them.
+const REAL_OUTPUTS: [&str; 18] = [
     "nose_normal_load",
     "left_normal_load",
     "right_normal_load",
@@ -130,17 +154,179 @@ const REAL_OUTPUTS: [&str; 15] = [
     "mu_longitudinal",
     "mu_lateral",
     "mu_braking",
+    "mu_sigma",
+    "mu_braking_sigma",
+    "estimate_time",
 ];
+
+/// The [`Evidence`] of the FMU's `friction_limited_evidence` code.
+fn evidence_of_code(code: i32) -> Result<Evidence, String> {
+    [
+        Evidence::None,
+        Evidence::Antiskid,
+        Evidence::WheelSlip,
+        Evidence::BrakePressure,
+    ]
+    .into_iter()
+    .find(|e| e.code() == code)
+    .ok_or_else(|| format!("output friction_limited_evidence = {code}: not a known evidence code (0 to 3)"))
+}
+
+/// Output-name prefixes of the FMU's real-time calibration factors.
+const CALIBRATION_PHASES: [&str; 2] = ["approach_", "ground_roll_"];
+
+/// Is `name` one of the real-time calibration outputs [`FmuEstimator`]
+/// reads when `online_calibration` is set? Found by name in the FMU's model
+/// description, so that outputs added later are read without a change here.
+fn is_calibration_output(name: &str) -> bool {
+    name == "calibration_state"
+        || name.ends_with("_uncalibrated")
+        || CALIBRATION_PHASES.iter().any(|p| name.starts_with(p))
+}
+
+/// The real-time calibration outputs of the last completed frame.
+#[derive(Clone, Debug, Default)]
+pub struct OnlineCalibration {
+    /// Every calibration output by name (Integers as their value), in
+    /// model-description order.
+    pub values: Vec<(String, f64)>,
+    /// `estimate_time` of the first frame with the calibration frozen
+    /// (`calibration_state` 3: brakes applied, the ground-roll factors are
+    /// applied from then on), if it froze.
+    pub frozen_at_estimate_time_s: Option<f64>,
+}
+
+/// `calibration_state` when the FMU has frozen its calibration and applies
+/// the ground-roll factors (docs/fmu.md, "Real-time calibration").
+pub const CALIBRATION_FROZEN: f64 = 3.0;
+
+impl OnlineCalibration {
+    /// The value of output `name`, if the FMU has it.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        self.values.iter().find(|(n, _)| n == name).map(|(_, v)| *v)
+    }
+
+    /// For the landing summary: `calibration_state`, the frame it froze, and
+    /// per phase (`approach`, `ground_roll`) each factor's `value`, `sigma`
+    /// and `status` (the FMU's `<phase>_<factor>`, `_sigma` and `_status`).
+    pub fn to_json(&self) -> serde_json::Value {
+        use serde_json::{Map, Value};
+        let mut out = Map::new();
+        if let Some(s) = self.get("calibration_state") {
+            out.insert("calibration_state".into(), Value::from(s as i64));
+        }
+        out.insert(
+            "frozen_at_estimate_time_s".into(),
+            self.frozen_at_estimate_time_s.map_or(Value::Null, Value::from),
+        );
+        for prefix in CALIBRATION_PHASES {
+            let mut phase = Map::new();
+            for (name, v) in &self.values {
+                let Some(rest) = name.strip_prefix(prefix) else {
+                    continue;
+                };
+                let (factor, field) = if let Some(f) = rest.strip_suffix("_sigma") {
+                    (f, "sigma")
+                } else if let Some(f) = rest.strip_suffix("_status") {
+                    (f, "status")
+                } else {
+                    (rest, "value")
+                };
+                let value = if field == "status" {
+                    Value::from(*v as i64)
+                } else {
+                    Value::from(*v)
+                };
+                let entry = phase
+                    .entry(factor.to_string())
+                    .or_insert_with(|| Value::Object(Map::new()));
+                if let Value::Object(m) = entry {
+                    m.insert(field.into(), value);
+                }
+            }
+            out.insert(prefix.trim_end_matches('_').into(), Value::Object(phase));
+        }
+        Value::Object(out)
+    }
+}
+
+/// The calibration outputs' handles (Reals) or names (Integers).
+struct CalibrationReader {
+    reals: Vec<(usize, VarHandle)>,
+    integers: Vec<(usize, String)>,
+    buf: Vec<f64>,
+    handles: Vec<VarHandle>,
+    latest: OnlineCalibration,
+}
+
+impl CalibrationReader {
+    fn new(fmu: &CoSimFmu) -> Result<Self, String> {
+        let mut latest = OnlineCalibration::default();
+        let (mut reals, mut integers) = (Vec::new(), Vec::new());
+        for v in fmu.variables() {
+            if v.causality != Causality::Output || !is_calibration_output(&v.name) {
+                continue;
+            }
+            let k = latest.values.len();
+            match v.var_type {
+                VarType::Real => reals.push((k, fmu.resolve(&v.name).map_err(|e| e.to_string())?)),
+                VarType::Integer => integers.push((k, v.name.clone())),
+                // A Boolean or String calibration output: not read.
+                _ => continue,
+            }
+            latest.values.push((v.name.clone(), f64::NAN));
+        }
+        if latest.values.iter().all(|(n, _)| n != "calibration_state") {
+            return Err("the FMU has no output calibration_state".into());
+        }
+        let handles = reals.iter().map(|(_, h)| *h).collect();
+        Ok(Self {
+            buf: vec![0.0; reals.len()],
+            handles,
+            reals,
+            integers,
+            latest,
+        })
+    }
+
+    fn read(&mut self, fmu: &mut CoSimFmu, estimate_time_s: f64) -> Result<(), MasterError> {
+        fmu.get_reals(&self.handles, &mut self.buf)?;
+        for ((k, _), v) in self.reals.iter().zip(&self.buf) {
+            self.latest.values[*k].1 = *v;
+        }
+        for (k, name) in &self.integers {
+            self.latest.values[*k].1 = fmu.get_integer(name)? as f64;
+        }
+        if self.latest.frozen_at_estimate_time_s.is_none()
+            && self.latest.get("calibration_state") == Some(CALIBRATION_FROZEN)
+        {
+            self.latest.frozen_at_estimate_time_s = Some(estimate_time_s);
+        }
+        Ok(())
+    }
+}
+
+/// How [`FmuEstimator::load_with`] sets the FMU up beyond the estimator
+/// settings.
+#[derive(Clone, Debug, Default)]
+pub struct FmuSetup<'a> {
+    /// The FMU's `aircraft_file` parameter (an absolute path; a relative one
+    /// is resolved in the FMU's resources); `None` keeps the FMU's default.
+    pub aircraft_file: Option<&'a Path>,
+    /// Set the FMU's `online_calibration` parameter and read its
+    /// calibration outputs after every step ([`FmuEstimator::calibration`]).
+    /// An FMU without that parameter is refused with a message naming it.
+    pub online_calibration: bool,
+}
 
 /// The estimator behind the FMI API of the packaged FMU.
 pub struct FmuEstimator {
     fmu: CoSimFmu,
     inputs: [VarHandle; N_REAL_INPUTS],
     outputs: [VarHandle; REAL_OUTPUTS.len()],
-    extra: [VarHandle; 2],
     values_in: [f64; N_REAL_INPUTS],
     values_out: [f64; REAL_OUTPUTS.len()],
-    values_extra: [f64; 2],
+    calibration: Option<CalibrationReader>,
     interval_s: f64,
     description: String,
 }
@@ -157,22 +343,71 @@ impl FmuEstimator {
         aircraft_file: Option<&Path>,
         start_time_s: f64,
     ) -> Result<Self, MasterError> {
-        let mut fmu = CoSimFmu::load(path, version, "runway-mu")?;
-        let resolve_all =
-            |fmu: &CoSimFmu, names: &[&str], out: &mut [VarHandle]| -> Result<(), MasterError> {
-                for (o, n) in out.iter_mut().zip(names) {
-                    *o = fmu.resolve(n)?;
-                }
-                Ok(())
-            };
-        let first = fmu.resolve(REAL_INPUTS[0])?;
-        let mut inputs = [first; N_REAL_INPUTS];
-        resolve_all(&fmu, &REAL_INPUTS[..N_REAL_INPUTS], &mut inputs)?;
-        let mut outputs = [first; REAL_OUTPUTS.len()];
-        resolve_all(&fmu, &REAL_OUTPUTS, &mut outputs)?;
-        let mut extra = [first; 2];
-        resolve_all(&fmu, &REAL_INPUTS[N_REAL_INPUTS..], &mut extra)?;
+        let fmu = Self::instantiate(path, version, config, aircraft_file)?;
+        Self::initialize(fmu, path, version, config, None, start_time_s)
+    }
 
+    /// [`FmuEstimator::load`] with the further settings of `setup`.
+    pub fn load_with(
+        path: &Path,
+        version: FmiVersion,
+        config: &EstimatorConfig,
+        setup: &FmuSetup,
+        start_time_s: f64,
+    ) -> Result<Self, LoadError> {
+        let mut fmu = Self::instantiate(path, version, config, setup.aircraft_file)?;
+        let calibration = if setup.online_calibration {
+            let missing = |what: String| {
+                LoadError::Setup(format!(
+                    "{}: {what}: it has no real-time calibration (an FMU built before it? rebuild with `cargo xtask fmu`)",
+                    path.display()
+                ))
+            };
+            match fmu.variable("online_calibration") {
+                Ok(v) if v.causality == Causality::Parameter && v.var_type == VarType::Boolean => {}
+                Ok(v) => {
+                    return Err(missing(format!(
+                        "variable online_calibration is a {} {}, not a Boolean parameter",
+                        v.var_type.name(),
+                        v.causality
+                    )))
+                }
+                Err(_) => return Err(missing("no parameter online_calibration".into())),
+            }
+            fmu.set_bool("online_calibration", true)?;
+            Some(CalibrationReader::new(&fmu).map_err(missing)?)
+        } else {
+            None
+        };
+        Ok(Self::initialize(
+            fmu,
+            path,
+            version,
+            config,
+            calibration,
+            start_time_s,
+        )?)
+    }
+
+    /// Load the FMU, check it has every variable the steps use, and set
+    /// the parameters from the estimator settings.
+    fn instantiate(
+        path: &Path,
+        version: FmiVersion,
+        config: &EstimatorConfig,
+        aircraft_file: Option<&Path>,
+    ) -> Result<CoSimFmu, MasterError> {
+        let mut fmu = CoSimFmu::load(path, version, "runway-mu")?;
+        // Fail at load, not at the first step, if a name is missing.
+        for name in REAL_INPUTS.iter().chain(&REAL_OUTPUTS) {
+            fmu.resolve(name)?;
+        }
+        for name in BOOL_INPUTS.iter().chain(&["valid", "friction_limited"]) {
+            fmu.variable(name)?;
+        }
+        for name in ["status", "friction_limited_evidence"] {
+            fmu.variable(name)?;
+        }
         fmu.set_real("fdr_interval", config.sample_interval_s)?;
         fmu.set_integer("filter_window", config.filter_window_samples as i32)?;
         fmu.set_real("filter_window_duration", config.filter_window_s)?;
@@ -184,19 +419,51 @@ impl FmuEstimator {
         fmu.set_real("min_gear_static_fraction", config.min_gear_static_fraction)?;
         fmu.set_real("min_ground_speed", config.min_ground_speed_mps)?;
         fmu.set_bool("use_external_aero", config.use_external_aero)?;
+        fmu.set_real("max_brake_pressure", config.max_brake_pressure_pa)?;
         if let Some(file) = aircraft_file {
             fmu.set_string("aircraft_file", &file.display().to_string())?;
         }
+        Ok(fmu)
+    }
+
+    /// Initialise at `start_time_s` and resolve the step's handles.
+    fn initialize(
+        mut fmu: CoSimFmu,
+        path: &Path,
+        version: FmiVersion,
+        config: &EstimatorConfig,
+        calibration: Option<CalibrationReader>,
+        start_time_s: f64,
+    ) -> Result<Self, MasterError> {
+        let resolve_all =
+            |fmu: &CoSimFmu, names: &[&str], out: &mut [VarHandle]| -> Result<(), MasterError> {
+                for (o, n) in out.iter_mut().zip(names) {
+                    *o = fmu.resolve(n)?;
+                }
+                Ok(())
+            };
+        let first = fmu.resolve(REAL_INPUTS[0])?;
+        let mut inputs = [first; N_REAL_INPUTS];
+        resolve_all(&fmu, &REAL_INPUTS, &mut inputs)?;
+        let mut outputs = [first; REAL_OUTPUTS.len()];
+        resolve_all(&fmu, &REAL_OUTPUTS, &mut outputs)?;
         fmu.setup_and_initialize(start_time_s)?;
         Ok(Self {
-            description: format!("{version} FMU {}", path.display()),
+            description: format!(
+                "{version} FMU {}{}",
+                path.display(),
+                if calibration.is_some() {
+                    ", online calibration on"
+                } else {
+                    ""
+                }
+            ),
             fmu,
             inputs,
             outputs,
-            extra,
             values_in: [0.0; N_REAL_INPUTS],
             values_out: [0.0; REAL_OUTPUTS.len()],
-            values_extra: [0.0; 2],
+            calibration,
             interval_s: config.sample_interval_s,
         })
     }
@@ -205,11 +472,44 @@ impl FmuEstimator {
     pub fn log_messages(&mut self) -> Vec<String> {
         self.fmu.log_messages()
     }
+
+    /// The real-time calibration outputs of the last completed frame, when
+    /// loaded with [`FmuSetup::online_calibration`].
+    pub fn calibration(&self) -> Option<&OnlineCalibration> {
+        self.calibration.as_ref().map(|c| &c.latest)
+    }
 }
+
+/// Why [`FmuEstimator::load_with`] failed.
+#[derive(Debug)]
+pub enum LoadError {
+    /// An FMI call or a variable lookup.
+    Master(MasterError),
+    /// The FMU cannot do what the setup asks (the message names the file
+    /// and the variable).
+    Setup(String),
+}
+
+impl From<MasterError> for LoadError {
+    fn from(e: MasterError) -> Self {
+        LoadError::Master(e)
+    }
+}
+
+impl std::fmt::Display for LoadError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            LoadError::Master(e) => e.fmt(f),
+            LoadError::Setup(m) => f.write_str(m),
+        }
+    }
+}
+
+impl std::error::Error for LoadError {}
 
 impl FrictionEstimator for FmuEstimator {
     fn step(&mut self, s: &FdrSample) -> Result<Estimate, BoxError> {
-        Ok(self.step_fmu(s)?)
+        self.step_fmu(s)
     }
 
     fn describe(&self) -> String {
@@ -223,7 +523,7 @@ impl FrictionEstimator for FmuEstimator {
 
 impl FmuEstimator {
     /// One frame through the FMU's FMI calls.
-    fn step_fmu(&mut self, s: &FdrSample) -> Result<Estimate, MasterError> {
+    fn step_fmu(&mut self, s: &FdrSample) -> Result<Estimate, BoxError> {
         let (reals, flags) = fmu_inputs(s);
         self.values_in = reals;
         self.fmu.set_reals(&self.inputs, &self.values_in)?;
@@ -233,9 +533,10 @@ impl FmuEstimator {
         // The FMU stamps the inputs at the communication point.
         self.fmu.do_step(s.time_s, self.interval_s)?;
         self.fmu.get_reals(&self.outputs, &mut self.values_out)?;
-        self.fmu.get_reals(&self.extra, &mut self.values_extra)?;
         let valid = self.fmu.get_bool("valid")?;
         let status = self.fmu.get_integer("status")? as u32;
+        let limited = self.fmu.get_bool("friction_limited")?;
+        let evidence = evidence_of_code(self.fmu.get_integer("friction_limited_evidence")?)?;
         let o = &self.values_out;
         let gear = |i: usize| GearEstimate {
             normal_load_n: o[i],
@@ -243,8 +544,8 @@ impl FmuEstimator {
             lateral_friction_n: o[6 + i],
             ..GearEstimate::default()
         };
-        Ok(Estimate {
-            time_s: self.values_extra[0],
+        let e = Estimate {
+            time_s: o[17],
             valid,
             status,
             gear: [gear(0), gear(1), gear(2)],
@@ -254,8 +555,14 @@ impl FmuEstimator {
             mu_longitudinal: o[12],
             mu_lateral: o[13],
             mu_braking: o[14],
-            mu_longitudinal_sigma: self.values_extra[1],
+            mu_longitudinal_sigma: o[15],
+            mu_braking_sigma: o[16],
+            friction_limited: FrictionLimited { limited, evidence },
             ..Estimate::default()
-        })
+        };
+        if let Some(c) = self.calibration.as_mut() {
+            c.read(&mut self.fmu, e.time_s)?;
+        }
+        Ok(e)
     }
 }

@@ -136,6 +136,12 @@ fn truth_row(t: &TruthSample, out: &mut Vec<f64>) {
     out.extend_from_slice(&t.net_thrust_n);
 }
 
+/// Columns of an estimate before the per-gear ones.
+const N_ESTIMATE_SCALARS: usize = 13;
+
+/// `est_friction_limited_evidence` is the FMU's `friction_limited_evidence`
+/// code: 0 nothing recorded that could tell, 1 antiskid discrete, 2 wheel
+/// slip, 3 brake pressure.
 fn estimate_header() -> Vec<String> {
     let mut h: Vec<String> = [
         "est_time_s",
@@ -146,6 +152,11 @@ fn estimate_header() -> Vec<String> {
         "est_mu_braking",
         "est_mu_longitudinal_sigma",
         "est_total_normal_load_n",
+        "est_mu_braking_sigma",
+        "est_friction_limited",
+        "est_friction_limited_evidence",
+        "est_longitudinal_friction_n",
+        "est_lateral_friction_n",
     ]
     .iter()
     .map(|s| s.to_string())
@@ -160,7 +171,10 @@ fn estimate_header() -> Vec<String> {
 
 fn estimate_row(e: Option<&Estimate>, out: &mut Vec<f64>) {
     let Some(e) = e else {
-        out.extend(std::iter::repeat_n(f64::NAN, 8 + 3 * GEAR_NAMES.len()));
+        out.extend(std::iter::repeat_n(
+            f64::NAN,
+            N_ESTIMATE_SCALARS + 3 * GEAR_NAMES.len(),
+        ));
         return;
     };
     out.extend_from_slice(&[
@@ -172,6 +186,11 @@ fn estimate_row(e: Option<&Estimate>, out: &mut Vec<f64>) {
         e.mu_braking,
         e.mu_longitudinal_sigma,
         e.total_normal_load_n,
+        e.mu_braking_sigma,
+        if e.friction_limited.limited { 1.0 } else { 0.0 },
+        e.friction_limited.evidence.code() as f64,
+        e.longitudinal_friction_n,
+        e.lateral_friction_n,
     ]);
     for g in &e.gear {
         out.extend_from_slice(&[g.normal_load_n, g.longitudinal_friction_n, g.lateral_friction_n]);

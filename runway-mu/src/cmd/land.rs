@@ -10,7 +10,7 @@ use runway_friction_sim::{
     RunOptions, Scenario, TruthAircraft,
 };
 use runway_friction_viewer::RunwayInfo;
-use runway_mu::cosim::FmuEstimator;
+use runway_mu::cosim::{FmuEstimator, FmuSetup};
 use runway_mu::csv::{write_fdr_csv, write_fmu_inputs_csv, write_landing_csv};
 use runway_mu::record::LandingRecorder;
 use std::io::Write;
@@ -155,6 +155,13 @@ pub struct LandArgs {
     /// Run the estimator library in-process instead of through an FMU.
     #[arg(long, conflicts_with = "fmu")]
     in_process: bool,
+    /// FMU path only (not with --in-process): set the FMU's parameter online_calibration, which
+    /// calibrates the aircraft model on this flight in real time (fit on the approach and the free
+    /// roll, frozen at brake application, the ground-roll factors applied to the braking estimate),
+    /// and put the calibration state and the approach and ground-roll factors (value, sigma,
+    /// status) in the summary JSON under "online_calibration". Most useful with --approach.
+    #[arg(long)]
+    online_calibration: bool,
     /// Write a Rerun recording (.rrd) of truth vs estimate; open it with `rerun FILE`.
     #[arg(long, value_name = "FILE")]
     rrd: Option<PathBuf>,
@@ -252,9 +259,17 @@ pub fn run(a: LandArgs) -> Result<(), String> {
     if !(a.rrd_rate.is_finite() && a.rrd_rate > 0.0) {
         return Err(format!("--rrd-rate {}: must be positive", a.rrd_rate));
     }
+    if a.online_calibration && a.in_process {
+        return Err(
+            "--online-calibration runs inside the estimator FMU (its parameter online_calibration): it cannot be combined with --in-process"
+                .into(),
+        );
+    }
     let est_cfg = estimator_config(&aircraft, &scenario, &options).map_err(|e| e.to_string())?;
-    let mut estimator: Box<dyn FrictionEstimator> = if a.in_process {
-        Box::new(estimator::Estimator::new(aircraft.clone(), est_cfg).map_err(|e| e.to_string())?)
+    let mut in_process = None;
+    let mut fmu = None;
+    if a.in_process {
+        in_process = Some(estimator::Estimator::new(aircraft.clone(), est_cfg).map_err(|e| e.to_string())?);
     } else {
         let path = a.fmu.clone().unwrap_or_else(|| default_fmu(version));
         if !path.is_file() {
@@ -267,9 +282,19 @@ pub fn run(a: LandArgs) -> Result<(), String> {
             Some(p) => Some(std::path::absolute(p).map_err(|e| format!("{}: {e}", p.display()))?),
             None => None,
         };
-        let fmu = FmuEstimator::load(&path, version, &est_cfg, aircraft_file.as_deref(), 0.0)
-            .map_err(|e| format!("loading the estimator FMU: {e}"))?;
-        Box::new(fmu)
+        let setup = FmuSetup {
+            aircraft_file: aircraft_file.as_deref(),
+            online_calibration: a.online_calibration,
+        };
+        fmu = Some(
+            FmuEstimator::load_with(&path, version, &est_cfg, &setup, 0.0)
+                .map_err(|e| format!("loading the estimator FMU: {e}"))?,
+        );
+    }
+    let estimator: &mut dyn FrictionEstimator = match (&mut in_process, &mut fmu) {
+        (Some(e), _) => e,
+        (None, Some(f)) => f,
+        (None, None) => return Err("no estimator was set up".into()),
     };
     if !quiet {
         eprintln!("runway-mu: estimator: {}", estimator.describe());
@@ -295,7 +320,7 @@ pub fn run(a: LandArgs) -> Result<(), String> {
         &aircraft,
         &scenario,
         &options,
-        estimator.as_mut(),
+        estimator,
         recorder.as_mut().map(|r| r as &mut dyn LandingObserver),
         |t| {
             if !quiet {
@@ -346,7 +371,13 @@ pub fn run(a: LandArgs) -> Result<(), String> {
         let map = runway_friction_sim::docket::mapping_toml(&aircraft);
         write_file(&p.with_extension("map.toml"), &|w| write!(w, "{map}"))?;
     }
-    let json = serde_json::to_string_pretty(&result.summary).map_err(|e| e.to_string())?;
+    let mut summary = serde_json::to_value(&result.summary).map_err(|e| e.to_string())?;
+    if let (Some(c), serde_json::Value::Object(m)) =
+        (fmu.as_ref().and_then(|f| f.calibration()), &mut summary)
+    {
+        m.insert("online_calibration".into(), c.to_json());
+    }
+    let json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
     if let Some(p) = &a.json {
         write_file(p, &|w| writeln!(w, "{json}"))?;
     }
