@@ -194,6 +194,10 @@ pub struct OnlineCalibration {
     /// (`calibration_state` 3: brakes applied, the ground-roll factors are
     /// applied from then on), if it froze.
     pub frozen_at_estimate_time_s: Option<f64>,
+    /// Per frame: (`estimate_time`, `valid`, `mu_longitudinal_uncalibrated`,
+    /// `mu_braking_uncalibrated`), NaN where the FMU lacks the output: the
+    /// estimate with the aircraft file as it is, beside the calibrated one.
+    pub uncalibrated: Vec<(f64, bool, f64, f64)>,
 }
 
 /// `calibration_state` when the FMU has frozen its calibration and applies
@@ -204,6 +208,25 @@ impl OnlineCalibration {
     /// The value of output `name`, if the FMU has it.
     pub fn get(&self, name: &str) -> Option<f64> {
         self.values.iter().find(|(n, _)| n == name).map(|(_, v)| *v)
+    }
+
+    /// Mean uncalibrated (`mu_longitudinal`, `mu_braking`) over the valid
+    /// frames whose estimate time lies in `[from_s, to_s]` (the summary's
+    /// phase rule); NaN without such frames.
+    pub fn uncalibrated_mean(&self, from_s: f64, to_s: f64) -> (f64, f64) {
+        let (mut n, mut a, mut b) = (0usize, 0.0, 0.0);
+        for &(t, valid, x, y) in &self.uncalibrated {
+            if valid && t >= from_s - 1e-9 && t <= to_s + 1e-9 {
+                n += 1;
+                a += x;
+                b += y;
+            }
+        }
+        if n == 0 {
+            (f64::NAN, f64::NAN)
+        } else {
+            (a / n as f64, b / n as f64)
+        }
     }
 
     /// For the landing summary: `calibration_state`, the frame it froze, and
@@ -289,7 +312,7 @@ impl CalibrationReader {
         })
     }
 
-    fn read(&mut self, fmu: &mut CoSimFmu, estimate_time_s: f64) -> Result<(), MasterError> {
+    fn read(&mut self, fmu: &mut CoSimFmu, estimate_time_s: f64, valid: bool) -> Result<(), MasterError> {
         fmu.get_reals(&self.handles, &mut self.buf)?;
         for ((k, _), v) in self.reals.iter().zip(&self.buf) {
             self.latest.values[*k].1 = *v;
@@ -302,6 +325,14 @@ impl CalibrationReader {
         {
             self.latest.frozen_at_estimate_time_s = Some(estimate_time_s);
         }
+        let get = |n: &str| self.latest.get(n).unwrap_or(f64::NAN);
+        let row = (
+            estimate_time_s,
+            valid,
+            get("mu_longitudinal_uncalibrated"),
+            get("mu_braking_uncalibrated"),
+        );
+        self.latest.uncalibrated.push(row);
         Ok(())
     }
 }
@@ -561,7 +592,7 @@ impl FmuEstimator {
             ..Estimate::default()
         };
         if let Some(c) = self.calibration.as_mut() {
-            c.read(&mut self.fmu, e.time_s)?;
+            c.read(&mut self.fmu, e.time_s, e.valid)?;
         }
         Ok(e)
     }

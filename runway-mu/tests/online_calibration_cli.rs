@@ -96,19 +96,21 @@ fn online_calibration_summary_carries_state_and_ground_roll_factors() {
             let sigma = f["sigma"]
                 .as_f64()
                 .unwrap_or_else(|| panic!("{phase}.{name}: {f}"));
-            let status = f["status"]
-                .as_i64()
-                .unwrap_or_else(|| panic!("{phase}.{name}: {f}"));
             assert!(
                 value.is_finite() && sigma.is_finite() && sigma > 0.0,
                 "{phase}.{name}: {f}"
             );
-            assert!((0..=3).contains(&status), "{phase}.{name}: {f}");
+            // Factors have a status; a derived figure (the correction) may not.
+            if let Some(status) = f.get("status") {
+                let status = status.as_i64().unwrap_or_else(|| panic!("{phase}.{name}: {f}"));
+                assert!((0..=3).contains(&status), "{phase}.{name}: {f}");
+            }
         }
     }
-    assert!(c["ground_roll"]["drag_scale"].is_object(), "{c}");
-    // The free roll identifies the ground-roll drag on this landing.
-    assert_eq!(c["ground_roll"]["drag_scale"]["status"], 1, "{c}");
+    // The free roll identifies the ground-roll drag on this landing (alone
+    // or in combination with another factor).
+    let drag = c["ground_roll"]["drag_scale"]["status"].as_i64();
+    assert!(matches!(drag, Some(1 | 2)), "{c}");
     // Without the flag there is no calibration in the summary.
     let plain = runway_mu(&[
         "land",
@@ -122,6 +124,27 @@ fn online_calibration_summary_carries_state_and_ground_roll_factors() {
     assert!(plain.status.success());
     let p: serde_json::Value = serde_json::from_slice(&plain.stdout).unwrap();
     assert!(p.get("online_calibration").is_none());
+    // The uncalibrated means the calibrated run reports are the plain run's
+    // estimate (the FMU's *_uncalibrated outputs are the file as it is).
+    for (cal, plain_key) in [
+        ("mu_est_uncalibrated_mean_ground_roll", "mu_est_mean_ground_roll"),
+        (
+            "mu_est_uncalibrated_mean_full_braking",
+            "mu_est_mean_full_braking",
+        ),
+        (
+            "mu_braking_est_uncalibrated_mean_full_braking",
+            "mu_braking_est_mean_full_braking",
+        ),
+    ] {
+        let a = c[cal].as_f64().unwrap_or_else(|| panic!("no {cal} in {c}"));
+        let b = p[plain_key].as_f64().unwrap();
+        assert!((a - b).abs() <= 1e-12 * b.abs(), "{cal} {a} vs {plain_key} {b}");
+    }
+    eprintln!(
+        "full-braking mu: calibrated {}, uncalibrated {}",
+        v["mu_est_mean_full_braking"], c["mu_est_uncalibrated_mean_full_braking"]
+    );
 }
 
 #[test]

@@ -375,7 +375,25 @@ pub fn run(a: LandArgs) -> Result<(), String> {
     if let (Some(c), serde_json::Value::Object(m)) =
         (fmu.as_ref().and_then(|f| f.calibration()), &mut summary)
     {
-        m.insert("online_calibration".into(), c.to_json());
+        let mut j = c.to_json();
+        let s = &result.summary;
+        let (long, brk) = c.uncalibrated_mean(s.full_braking_start_s, s.full_braking_end_s);
+        let (roll, _) = c.uncalibrated_mean(s.touchdown_time_s, s.stop_time_s);
+        if let serde_json::Value::Object(o) = &mut j {
+            // The summary's mu_est_* are the calibrated estimate; these the
+            // same means with the aircraft file as it is.
+            for (k, v) in [
+                ("mu_est_uncalibrated_mean_ground_roll", roll),
+                ("mu_est_uncalibrated_mean_full_braking", long),
+                ("mu_braking_est_uncalibrated_mean_full_braking", brk),
+            ] {
+                o.insert(
+                    k.into(),
+                    serde_json::Number::from_f64(v).map_or(serde_json::Value::Null, Into::into),
+                );
+            }
+        }
+        m.insert("online_calibration".into(), j);
     }
     let json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
     if let Some(p) = &a.json {
