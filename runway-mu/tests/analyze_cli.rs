@@ -181,6 +181,8 @@ fn monte_carlo_writes_one_row_per_run() {
 fn bad_analyze_arguments_are_named() {
     let dir = out_dir("bad");
     let d = dir.to_str().unwrap();
+    // Negative values in the `--flag=-2` form: clap reads a separate "-2"
+    // as a flag and refuses it as "unexpected argument '-2'".
     for (args, needle) in [
         (
             vec!["estimation", "--out", d, "--noise-scale=-2"],
