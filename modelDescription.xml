@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RunwayFriction" guid="{35f13b46-575e-fd73-0166-71f3e0af1f14}" description="Tyre-runway friction coefficient of a landing aircraft from flight-data-recorder parameters (force and moment equilibrium of the ground roll). The FMU keeps its own FDR frame clock (fdr_interval); communication steps may have any size up to one frame." generationTool="runway-friction-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RunwayFriction" guid="{bddb4051-dcbd-1390-3645-af30ad69f803}" description="Tyre-runway friction coefficient of a landing aircraft from flight-data-recorder parameters (force and moment equilibrium of the ground roll). The FMU keeps its own FDR frame clock (fdr_interval); communication steps may have any size up to one frame." generationTool="runway-friction-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RunwayFriction" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -468,6 +468,174 @@
     <ScalarVariable name="friction_limited_evidence" valueReference="102" description="What decided friction_limited: 0 nothing recorded that could tell (not limited), 1 antiskid discrete, 2 wheel slip, 3 brake pressure" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="online_calibration" valueReference="103" description="Calibrate the aircraft model on this flight in real time: fit on the approach and the free roll, freeze at brake application, apply the ground-roll factors to the braking estimate (docs/fmu.md, Real-time calibration). Off by default: the outputs are then the uncalibrated estimate and calibration_state is 0" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="calibration_state" valueReference="104" description="Real-time calibration: 0 off (online_calibration false), 1 collecting the approach, 2 collecting the free roll, 3 frozen (brakes applied: the ground-roll factors are applied to the outputs); in estimate time (the frame estimate_time describes)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="mu_longitudinal_uncalibrated" valueReference="105" description="mu_longitudinal with the aircraft file as it is (equal to mu_longitudinal unless calibration_state = 3)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="mu_braking_uncalibrated" valueReference="106" description="mu_braking with the aircraft file as it is (equal to mu_braking unless calibration_state = 3)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="approach_lift_scale" valueReference="107" description="Approach (airborne) configuration: lift scale (every CL term); the a priori value 1 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="approach_lift_scale_sigma" valueReference="108" description="One-sigma uncertainty of approach_lift_scale (the aircraft file&apos;s prior while not identified)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="approach_lift_scale_status" valueReference="109" description="approach_lift_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="approach_drag_scale" valueReference="110" description="Approach (airborne) configuration: drag scale (every CD term); the a priori value 1 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="approach_drag_scale_sigma" valueReference="111" description="One-sigma uncertainty of approach_drag_scale (the aircraft file&apos;s prior while not identified)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="approach_drag_scale_status" valueReference="112" description="approach_drag_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="approach_thrust_scale" valueReference="113" description="Approach (airborne) configuration: forward thrust scale; the a priori value 1 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="approach_thrust_scale_sigma" valueReference="114" description="One-sigma uncertainty of approach_thrust_scale (the aircraft file&apos;s prior while not identified)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="approach_thrust_scale_status" valueReference="115" description="approach_thrust_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="approach_pitch_trim" valueReference="116" description="Approach (airborne) configuration: pitching-moment trim added to cm0; the a priori value 0 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="approach_pitch_trim_sigma" valueReference="117" description="One-sigma uncertainty of approach_pitch_trim (the aircraft file&apos;s prior while not identified)" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="approach_pitch_trim_status" valueReference="118" description="approach_pitch_trim: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="approach_accel_bias_x" valueReference="119" description="Approach (airborne) configuration: x accelerometer bias, subtracted from specific_force_x; the a priori value 0 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="approach_accel_bias_x_sigma" valueReference="120" description="One-sigma uncertainty of approach_accel_bias_x (the aircraft file&apos;s prior while not identified)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="approach_accel_bias_x_status" valueReference="121" description="approach_accel_bias_x: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="approach_accel_bias_z" valueReference="122" description="Approach (airborne) configuration: z accelerometer bias, subtracted from specific_force_z; the a priori value 0 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="approach_accel_bias_z_sigma" valueReference="123" description="One-sigma uncertainty of approach_accel_bias_z (the aircraft file&apos;s prior while not identified)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="approach_accel_bias_z_status" valueReference="124" description="approach_accel_bias_z: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="ground_roll_drag_scale" valueReference="125" description="Ground roll: drag scale in the ground configuration (every CD term), fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="ground_roll_drag_scale_sigma" valueReference="126" description="One-sigma uncertainty of ground_roll_drag_scale" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="ground_roll_drag_scale_status" valueReference="127" description="ground_roll_drag_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="ground_roll_spoiler_drag_scale" valueReference="128" description="Ground roll: spoiler drag increment&apos;s own scale, additive to the drag scale, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="ground_roll_spoiler_drag_scale_sigma" valueReference="129" description="One-sigma uncertainty of ground_roll_spoiler_drag_scale" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="ground_roll_spoiler_drag_scale_status" valueReference="130" description="ground_roll_spoiler_drag_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="ground_roll_thrust_scale" valueReference="131" description="Ground roll: forward (idle) thrust scale, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="ground_roll_thrust_scale_sigma" valueReference="132" description="One-sigma uncertainty of ground_roll_thrust_scale" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="ground_roll_thrust_scale_status" valueReference="133" description="ground_roll_thrust_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="ground_roll_reverse_thrust_scale" valueReference="134" description="Ground roll: reverse thrust scale, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="ground_roll_reverse_thrust_scale_sigma" valueReference="135" description="One-sigma uncertainty of ground_roll_reverse_thrust_scale" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="ground_roll_reverse_thrust_scale_status" valueReference="136" description="ground_roll_reverse_thrust_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="ground_roll_accel_bias_x" valueReference="137" description="Ground roll: x accelerometer bias, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="ground_roll_accel_bias_x_sigma" valueReference="138" description="One-sigma uncertainty of ground_roll_accel_bias_x" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="ground_roll_accel_bias_x_status" valueReference="139" description="ground_roll_accel_bias_x: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="ground_roll_accel_bias_z" valueReference="140" description="Ground roll: z accelerometer bias, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="ground_roll_accel_bias_z_sigma" valueReference="141" description="One-sigma uncertainty of ground_roll_accel_bias_z" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="ground_roll_accel_bias_z_status" valueReference="142" description="ground_roll_accel_bias_z: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="ground_roll_correction" valueReference="143" description="The free roll&apos;s correction of drag less idle thrust (and x bias): the retarding force the ground-roll factors add at the free roll&apos;s mean frame, positive when the file&apos;s drag less thrust was too small; determined even when drag and thrust are not separated" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="ground_roll_correction_sigma" valueReference="144" description="One-sigma uncertainty of ground_roll_correction, from the factors&apos; full covariance" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -493,6 +661,47 @@
       <Unknown index="95"/>
       <Unknown index="102"/>
       <Unknown index="103"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="66"/>
@@ -517,6 +726,47 @@
       <Unknown index="95"/>
       <Unknown index="102"/>
       <Unknown index="103"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

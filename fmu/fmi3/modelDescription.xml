@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RunwayFriction" instantiationToken="{35f13b46-575e-fd73-0166-71f3e0af1f14}" description="Tyre-runway friction coefficient of a landing aircraft from flight-data-recorder parameters (force and moment equilibrium of the ground roll). The FMU keeps its own FDR frame clock (fdr_interval); communication steps may have any size up to one frame." generationTool="runway-friction-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RunwayFriction" instantiationToken="{bddb4051-dcbd-1390-3645-af30ad69f803}" description="Tyre-runway friction coefficient of a landing aircraft from flight-data-recorder parameters (force and moment equilibrium of the ground roll). The FMU keeps its own FDR frame clock (fdr_interval); communication steps may have any size up to one frame." generationTool="runway-friction-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RunwayFriction" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -161,6 +161,48 @@
     <Boolean name="wheel_speeds_available" valueReference="100" description="True when the recorder supplies main-wheel speeds" causality="input" variability="discrete" start="false"/>
     <Boolean name="friction_limited" valueReference="101" description="True when the braking of the described frame was limited by the runway&apos;s friction (antiskid cycling, wheel slip at its limit, or brake pressure near maximum while the deceleration does not follow): mu_braking then measures the runway; false: mu_braking is the friction used, a lower bound" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="friction_limited_evidence" valueReference="102" description="What decided friction_limited: 0 nothing recorded that could tell (not limited), 1 antiskid discrete, 2 wheel slip, 3 brake pressure" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="online_calibration" valueReference="103" description="Calibrate the aircraft model on this flight in real time: fit on the approach and the free roll, freeze at brake application, apply the ground-roll factors to the braking estimate (docs/fmu.md, Real-time calibration). Off by default: the outputs are then the uncalibrated estimate and calibration_state is 0" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Int32 name="calibration_state" valueReference="104" description="Real-time calibration: 0 off (online_calibration false), 1 collecting the approach, 2 collecting the free roll, 3 frozen (brakes applied: the ground-roll factors are applied to the outputs); in estimate time (the frame estimate_time describes)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="mu_longitudinal_uncalibrated" valueReference="105" description="mu_longitudinal with the aircraft file as it is (equal to mu_longitudinal unless calibration_state = 3)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="mu_braking_uncalibrated" valueReference="106" description="mu_braking with the aircraft file as it is (equal to mu_braking unless calibration_state = 3)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="approach_lift_scale" valueReference="107" description="Approach (airborne) configuration: lift scale (every CL term); the a priori value 1 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="approach_lift_scale_sigma" valueReference="108" description="One-sigma uncertainty of approach_lift_scale (the aircraft file&apos;s prior while not identified)" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="approach_lift_scale_status" valueReference="109" description="approach_lift_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="approach_drag_scale" valueReference="110" description="Approach (airborne) configuration: drag scale (every CD term); the a priori value 1 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="approach_drag_scale_sigma" valueReference="111" description="One-sigma uncertainty of approach_drag_scale (the aircraft file&apos;s prior while not identified)" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="approach_drag_scale_status" valueReference="112" description="approach_drag_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="approach_thrust_scale" valueReference="113" description="Approach (airborne) configuration: forward thrust scale; the a priori value 1 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="approach_thrust_scale_sigma" valueReference="114" description="One-sigma uncertainty of approach_thrust_scale (the aircraft file&apos;s prior while not identified)" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="approach_thrust_scale_status" valueReference="115" description="approach_thrust_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="approach_pitch_trim" valueReference="116" description="Approach (airborne) configuration: pitching-moment trim added to cm0; the a priori value 0 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="approach_pitch_trim_sigma" valueReference="117" description="One-sigma uncertainty of approach_pitch_trim (the aircraft file&apos;s prior while not identified)" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="approach_pitch_trim_status" valueReference="118" description="approach_pitch_trim: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="approach_accel_bias_x" valueReference="119" description="Approach (airborne) configuration: x accelerometer bias, subtracted from specific_force_x; the a priori value 0 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated" unit="m/s2"/>
+    <Float64 name="approach_accel_bias_x_sigma" valueReference="120" description="One-sigma uncertainty of approach_accel_bias_x (the aircraft file&apos;s prior while not identified)" causality="output" variability="discrete" initial="calculated" unit="m/s2"/>
+    <Int32 name="approach_accel_bias_x_status" valueReference="121" description="approach_accel_bias_x: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="approach_accel_bias_z" valueReference="122" description="Approach (airborne) configuration: z accelerometer bias, subtracted from specific_force_z; the a priori value 0 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated" unit="m/s2"/>
+    <Float64 name="approach_accel_bias_z_sigma" valueReference="123" description="One-sigma uncertainty of approach_accel_bias_z (the aircraft file&apos;s prior while not identified)" causality="output" variability="discrete" initial="calculated" unit="m/s2"/>
+    <Int32 name="approach_accel_bias_z_status" valueReference="124" description="approach_accel_bias_z: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_drag_scale" valueReference="125" description="Ground roll: drag scale in the ground configuration (every CD term), fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_drag_scale_sigma" valueReference="126" description="One-sigma uncertainty of ground_roll_drag_scale" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="ground_roll_drag_scale_status" valueReference="127" description="ground_roll_drag_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_spoiler_drag_scale" valueReference="128" description="Ground roll: spoiler drag increment&apos;s own scale, additive to the drag scale, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_spoiler_drag_scale_sigma" valueReference="129" description="One-sigma uncertainty of ground_roll_spoiler_drag_scale" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="ground_roll_spoiler_drag_scale_status" valueReference="130" description="ground_roll_spoiler_drag_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_thrust_scale" valueReference="131" description="Ground roll: forward (idle) thrust scale, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_thrust_scale_sigma" valueReference="132" description="One-sigma uncertainty of ground_roll_thrust_scale" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="ground_roll_thrust_scale_status" valueReference="133" description="ground_roll_thrust_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_reverse_thrust_scale" valueReference="134" description="Ground roll: reverse thrust scale, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_reverse_thrust_scale_sigma" valueReference="135" description="One-sigma uncertainty of ground_roll_reverse_thrust_scale" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="ground_roll_reverse_thrust_scale_status" valueReference="136" description="ground_roll_reverse_thrust_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_accel_bias_x" valueReference="137" description="Ground roll: x accelerometer bias, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated" unit="m/s2"/>
+    <Float64 name="ground_roll_accel_bias_x_sigma" valueReference="138" description="One-sigma uncertainty of ground_roll_accel_bias_x" causality="output" variability="discrete" initial="calculated" unit="m/s2"/>
+    <Int32 name="ground_roll_accel_bias_x_status" valueReference="139" description="ground_roll_accel_bias_x: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_accel_bias_z" valueReference="140" description="Ground roll: z accelerometer bias, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated" unit="m/s2"/>
+    <Float64 name="ground_roll_accel_bias_z_sigma" valueReference="141" description="One-sigma uncertainty of ground_roll_accel_bias_z" causality="output" variability="discrete" initial="calculated" unit="m/s2"/>
+    <Int32 name="ground_roll_accel_bias_z_status" valueReference="142" description="ground_roll_accel_bias_z: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_correction" valueReference="143" description="The free roll&apos;s correction of drag less idle thrust (and x bias): the retarding force the ground-roll factors add at the free roll&apos;s mean frame, positive when the file&apos;s drag less thrust was too small; determined even when drag and thrust are not separated" causality="output" variability="discrete" initial="calculated" unit="N" displayUnit="kN"/>
+    <Float64 name="ground_roll_correction_sigma" valueReference="144" description="One-sigma uncertainty of ground_roll_correction, from the factors&apos; full covariance" causality="output" variability="discrete" initial="calculated" unit="N" displayUnit="kN"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="65"/>
@@ -185,6 +227,47 @@
     <Output valueReference="94"/>
     <Output valueReference="101"/>
     <Output valueReference="102"/>
+    <Output valueReference="104"/>
+    <Output valueReference="105"/>
+    <Output valueReference="106"/>
+    <Output valueReference="107"/>
+    <Output valueReference="108"/>
+    <Output valueReference="109"/>
+    <Output valueReference="110"/>
+    <Output valueReference="111"/>
+    <Output valueReference="112"/>
+    <Output valueReference="113"/>
+    <Output valueReference="114"/>
+    <Output valueReference="115"/>
+    <Output valueReference="116"/>
+    <Output valueReference="117"/>
+    <Output valueReference="118"/>
+    <Output valueReference="119"/>
+    <Output valueReference="120"/>
+    <Output valueReference="121"/>
+    <Output valueReference="122"/>
+    <Output valueReference="123"/>
+    <Output valueReference="124"/>
+    <Output valueReference="125"/>
+    <Output valueReference="126"/>
+    <Output valueReference="127"/>
+    <Output valueReference="128"/>
+    <Output valueReference="129"/>
+    <Output valueReference="130"/>
+    <Output valueReference="131"/>
+    <Output valueReference="132"/>
+    <Output valueReference="133"/>
+    <Output valueReference="134"/>
+    <Output valueReference="135"/>
+    <Output valueReference="136"/>
+    <Output valueReference="137"/>
+    <Output valueReference="138"/>
+    <Output valueReference="139"/>
+    <Output valueReference="140"/>
+    <Output valueReference="141"/>
+    <Output valueReference="142"/>
+    <Output valueReference="143"/>
+    <Output valueReference="144"/>
     <InitialUnknown valueReference="65"/>
     <InitialUnknown valueReference="66"/>
     <InitialUnknown valueReference="67"/>
@@ -207,5 +290,46 @@
     <InitialUnknown valueReference="94"/>
     <InitialUnknown valueReference="101"/>
     <InitialUnknown valueReference="102"/>
+    <InitialUnknown valueReference="104"/>
+    <InitialUnknown valueReference="105"/>
+    <InitialUnknown valueReference="106"/>
+    <InitialUnknown valueReference="107"/>
+    <InitialUnknown valueReference="108"/>
+    <InitialUnknown valueReference="109"/>
+    <InitialUnknown valueReference="110"/>
+    <InitialUnknown valueReference="111"/>
+    <InitialUnknown valueReference="112"/>
+    <InitialUnknown valueReference="113"/>
+    <InitialUnknown valueReference="114"/>
+    <InitialUnknown valueReference="115"/>
+    <InitialUnknown valueReference="116"/>
+    <InitialUnknown valueReference="117"/>
+    <InitialUnknown valueReference="118"/>
+    <InitialUnknown valueReference="119"/>
+    <InitialUnknown valueReference="120"/>
+    <InitialUnknown valueReference="121"/>
+    <InitialUnknown valueReference="122"/>
+    <InitialUnknown valueReference="123"/>
+    <InitialUnknown valueReference="124"/>
+    <InitialUnknown valueReference="125"/>
+    <InitialUnknown valueReference="126"/>
+    <InitialUnknown valueReference="127"/>
+    <InitialUnknown valueReference="128"/>
+    <InitialUnknown valueReference="129"/>
+    <InitialUnknown valueReference="130"/>
+    <InitialUnknown valueReference="131"/>
+    <InitialUnknown valueReference="132"/>
+    <InitialUnknown valueReference="133"/>
+    <InitialUnknown valueReference="134"/>
+    <InitialUnknown valueReference="135"/>
+    <InitialUnknown valueReference="136"/>
+    <InitialUnknown valueReference="137"/>
+    <InitialUnknown valueReference="138"/>
+    <InitialUnknown valueReference="139"/>
+    <InitialUnknown valueReference="140"/>
+    <InitialUnknown valueReference="141"/>
+    <InitialUnknown valueReference="142"/>
+    <InitialUnknown valueReference="143"/>
+    <InitialUnknown valueReference="144"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,6 +8,7 @@
 #![forbid(unsafe_code)]
 
 use crate::variables::{self as vars, vr, Causality, Start, Var, VarType, Variability, N_VARS, VARIABLES};
+use estimator::calibrate::{OnlineCalibrator, OnlineConfig};
 use estimator::{
     status, Aircraft, Body, Estimate, Estimator, EstimatorConfig, EulerAngles, ExternalAero, FdrSample,
     RunwayOrientation, Vec3, MAX_ENGINES,
@@ -124,7 +125,10 @@ pub struct FrameClock {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Pending {
     pub complete_s: f64,
+    /// What the outputs show (calibrated once the calibration is frozen).
     pub estimate: Estimate,
+    /// The aircraft file as it is (the `*_uncalibrated` outputs).
+    pub uncalibrated: Estimate,
 }
 
 impl FrameClock {
@@ -152,6 +156,8 @@ pub struct Snapshot {
     pub state: State,
     pub values: Values,
     pub estimator: Option<Estimator>,
+    /// The real-time calibrator (with `online_calibration`).
+    pub calibrator: Option<Box<OnlineCalibrator>>,
     pub time: f64,
     pub clock: FrameClock,
     /// The aircraft mass used when the mass input is 0.
@@ -165,7 +171,7 @@ pub struct Snapshot {
 /// a bijection of the running hash, so any change confined to one byte (any
 /// single-bit flip) changes the checksum.
 pub const STATE_MAGIC: &[u8; 8] = b"RWFMUST\0";
-pub const STATE_FORMAT_VERSION: u32 = 2;
+pub const STATE_FORMAT_VERSION: u32 = 3;
 const STATE_HEADER: usize = 8 + 4 + 8;
 
 pub fn fnv1a64(bytes: &[u8]) -> u64 {
@@ -295,6 +301,13 @@ impl Snapshot {
         }
         if let Some(e) = &self.estimator {
             e.check_restored()
+                .map_err(|e| format!("the serialized FMU state is corrupt: {e}"))?;
+        }
+        if self.calibrator.is_some() && self.estimator.is_none() {
+            return Err("the serialized FMU state is corrupt: a calibrator without an estimator".into());
+        }
+        if let Some(c) = &self.calibrator {
+            c.check_restored()
                 .map_err(|e| format!("the serialized FMU state is corrupt: {e}"))?;
         }
         Ok(())
@@ -473,6 +486,7 @@ pub struct Model {
     /// the next Set, Reset or state restore), rebuilt only when they change.
     c_strings: Vec<CString>,
     estimator: Option<Estimator>,
+    calibrator: Option<Box<OnlineCalibrator>>,
     time: f64,
     clock: FrameClock,
     default_mass_kg: f64,
@@ -517,6 +531,7 @@ impl Model {
             c_strings: c_strings_of(&values),
             values,
             estimator: None,
+            calibrator: None,
             time: 0.0,
             clock: FrameClock::new(0.0),
             default_mass_kg: 0.0,
@@ -532,6 +547,9 @@ impl Model {
     }
     pub fn estimator(&self) -> Option<&Estimator> {
         self.estimator.as_ref()
+    }
+    pub fn calibrator(&self) -> Option<&OnlineCalibrator> {
+        self.calibrator.as_deref()
     }
     pub fn clock(&self) -> &FrameClock {
         &self.clock
@@ -634,11 +652,12 @@ impl Model {
         // stamped like the first frame's (start less the filter delay) so
         // that estimate_time never steps back.
         let t = self.time - self.configured_delay_s();
-        self.write_outputs(&Estimate {
+        let e = Estimate {
             time_s: t,
             status: status::WARMING_UP,
             ..Estimate::default()
-        });
+        };
+        self.write_outputs(&e, &e);
         Status::Ok
     }
 
@@ -655,12 +674,24 @@ impl Model {
                     est.delay_s()
                 ));
                 let t = self.time - est.delay_s();
+                self.calibrator = None;
+                if self.values.boolean[vr::ONLINE_CALIBRATION as usize] {
+                    match OnlineCalibrator::new(
+                        est.aircraft().clone(),
+                        est.config().clone(),
+                        OnlineConfig::default(),
+                    ) {
+                        Ok(c) => self.calibrator = Some(Box::new(c)),
+                        Err(e) => return self.error(&format!("{call}: online calibration: {e}")),
+                    }
+                }
                 self.estimator = Some(est);
-                self.write_outputs(&Estimate {
+                let e = Estimate {
                     time_s: t,
                     status: status::WARMING_UP,
                     ..Estimate::default()
-                });
+                };
+                self.write_outputs(&e, &e);
                 self.state = State::StepMode;
                 let mut status = Status::Ok;
                 for w in &ignored {
@@ -690,6 +721,7 @@ impl Model {
         self.values = Values::start();
         self.c_strings = c_strings_of(&self.values);
         self.estimator = None;
+        self.calibrator = None;
         self.time = 0.0;
         self.clock = FrameClock::new(0.0);
         self.default_mass_kg = 0.0;
@@ -1107,7 +1139,8 @@ impl Model {
         }
     }
 
-    fn write_outputs(&mut self, e: &Estimate) {
+    fn write_outputs(&mut self, e: &Estimate, uncalibrated: &Estimate) {
+        self.write_calibration_outputs(uncalibrated);
         let r = &mut self.values.real;
         for (i, g) in e.gear.iter().enumerate() {
             let base = (vr::GEAR_OUTPUTS + 3 * i as u32) as usize;
@@ -1128,6 +1161,48 @@ impl Model {
         self.values.int[vr::STATUS as usize] = e.status as i32;
         self.values.boolean[vr::FRICTION_LIMITED as usize] = e.friction_limited.limited;
         self.values.int[vr::FRICTION_LIMITED_EVIDENCE as usize] = e.friction_limited.evidence.code();
+    }
+
+    /// The uncalibrated mu and the calibrator's state and factors (the
+    /// prior values, state 0, when calibration is off).
+    fn write_calibration_outputs(&mut self, uncalibrated: &Estimate) {
+        let r = &mut self.values.real;
+        let int = &mut self.values.int;
+        r[vr::MU_LONGITUDINAL_UNCALIBRATED as usize] = uncalibrated.mu_longitudinal;
+        r[vr::MU_BRAKING_UNCALIBRATED as usize] = uncalibrated.mu_braking;
+        let Some(c) = self.calibrator.as_deref() else {
+            int[vr::CALIBRATION_STATE as usize] = 0;
+            for (base, kinds) in [
+                (vr::APPROACH_FACTORS, &vars::APPROACH_FACTORS),
+                (vr::GROUND_ROLL_FACTORS, &vars::GROUND_ROLL_FACTORS),
+            ] {
+                for (i, k) in kinds.iter().enumerate() {
+                    let v = (base + 3 * i as u32) as usize;
+                    r[v] = k.identity();
+                    r[v + 1] = 0.0;
+                    int[v + 2] = 0;
+                }
+            }
+            r[vr::GROUND_ROLL_CORRECTION as usize] = 0.0;
+            r[vr::GROUND_ROLL_CORRECTION_SIGMA as usize] = 0.0;
+            return;
+        };
+        let rep = c.report();
+        int[vr::CALIBRATION_STATE as usize] = rep.state.code();
+        for (base, kinds, fit) in [
+            (vr::APPROACH_FACTORS, &vars::APPROACH_FACTORS, &rep.approach),
+            (vr::GROUND_ROLL_FACTORS, &vars::GROUND_ROLL_FACTORS, &rep.ground),
+        ] {
+            for (i, k) in kinds.iter().enumerate() {
+                let v = (base + 3 * i as u32) as usize;
+                let f = fit.factor(*k);
+                r[v] = finite_or(f.value, k.identity());
+                r[v + 1] = finite_or(f.sigma, 0.0);
+                int[v + 2] = f.status_code();
+            }
+        }
+        r[vr::GROUND_ROLL_CORRECTION as usize] = finite_or(rep.ground_correction_n, 0.0);
+        r[vr::GROUND_ROLL_CORRECTION_SIGMA as usize] = finite_or(rep.ground_correction_sigma_n, 0.0);
     }
 
     /// One communication step from `t` = currentCommunicationPoint to `t + h`.
@@ -1196,15 +1271,20 @@ impl Model {
                 return self.error(&format!("{call}: no estimator (internal error)"));
             };
             let e = est.step(&sample);
+            let shown = match self.calibrator.as_deref_mut() {
+                Some(c) => c.step(&sample),
+                None => e,
+            };
             clock.pending = Some(Pending {
                 complete_s: clock.instant(k + 1, interval),
-                estimate: e,
+                estimate: shown,
+                uncalibrated: e,
             });
             clock.next_frame = k + 1;
         }
         if let Some(p) = clock.pending {
             if p.complete_s <= end + tol {
-                self.write_outputs(&p.estimate);
+                self.write_outputs(&p.estimate, &p.uncalibrated);
                 clock.pending = None;
             }
         }
@@ -1223,6 +1303,7 @@ impl Model {
             state: self.state,
             values: self.values.clone(),
             estimator: self.estimator.clone(),
+            calibrator: self.calibrator.clone(),
             time: self.time,
             clock: self.clock,
             default_mass_kg: self.default_mass_kg,
@@ -1240,6 +1321,7 @@ impl Model {
         target.state = self.state;
         target.values.clone_from(&self.values);
         target.estimator.clone_from(&self.estimator);
+        target.calibrator.clone_from(&self.calibrator);
         target.time = self.time;
         target.clock = self.clock;
         target.default_mass_kg = self.default_mass_kg;
@@ -1264,6 +1346,10 @@ impl Model {
         self.values.clone_from(&s.values);
         self.c_strings = c_strings_of(&self.values);
         self.estimator.clone_from(&s.estimator);
+        self.calibrator.clone_from(&s.calibrator);
+        if let Some(c) = self.calibrator.as_deref_mut() {
+            c.reserve();
+        }
         self.time = s.time;
         self.clock = s.clock;
         self.default_mass_kg = s.default_mass_kg;
@@ -1273,6 +1359,15 @@ impl Model {
 
     pub fn check_state_call(&mut self, call: &str) -> Result<(), Status> {
         self.require_keep_state(call, allowed::FMU_STATE)
+    }
+}
+
+/// `x`, or `fallback` when not finite (an output is never NaN).
+fn finite_or(x: f64, fallback: f64) -> f64 {
+    if x.is_finite() {
+        x
+    } else {
+        fallback
     }
 }
 

@@ -420,7 +420,43 @@ pub mod vr {
     pub const WHEEL_SPEEDS_AVAILABLE: u32 = 100;
     pub const FRICTION_LIMITED: u32 = 101;
     pub const FRICTION_LIMITED_EVIDENCE: u32 = 102;
+    // Added with issue 9, real-time calibration (after everything else).
+    pub const ONLINE_CALIBRATION: u32 = 103;
+    pub const CALIBRATION_STATE: u32 = 104;
+    pub const MU_LONGITUDINAL_UNCALIBRATED: u32 = 105;
+    pub const MU_BRAKING_UNCALIBRATED: u32 = 106;
+    /// Per factor of [`super::APPROACH_FACTORS`]: value, sigma, status.
+    pub const APPROACH_FACTORS: u32 = 107;
+    /// Per factor of [`super::GROUND_ROLL_FACTORS`]: value, sigma, status.
+    pub const GROUND_ROLL_FACTORS: u32 = 125;
+    pub const GROUND_ROLL_CORRECTION: u32 = 143;
+    pub const GROUND_ROLL_CORRECTION_SIGMA: u32 = 144;
 }
+
+/// The approach (airborne) configuration's factors the FMU reports (value,
+/// sigma, status from [`vr::APPROACH_FACTORS`]): reported, not applied to
+/// the ground roll.
+pub const APPROACH_FACTORS: [FactorKind; 6] = [
+    FactorKind::LiftScale,
+    FactorKind::DragScale,
+    FactorKind::ThrustScale,
+    FactorKind::PitchTrim,
+    FactorKind::AccelBiasX,
+    FactorKind::AccelBiasZ,
+];
+
+/// The ground-roll factors (from [`vr::GROUND_ROLL_FACTORS`]): fitted on the
+/// free roll, frozen at brake application, applied to the braking estimate.
+pub const GROUND_ROLL_FACTORS: [FactorKind; 6] = [
+    FactorKind::DragScale,
+    FactorKind::GroundDragScale,
+    FactorKind::ThrustScale,
+    FactorKind::ReverseThrustScale,
+    FactorKind::AccelBiasX,
+    FactorKind::AccelBiasZ,
+];
+
+use estimator::calibrate::FactorKind;
 
 /// The override switch of the `k`-th parameter of [`AIRCRAFT_OVERRIDES`].
 pub const fn override_switch(k: usize) -> u32 {
@@ -579,6 +615,49 @@ pub const VARIABLES: &[Var] = &[
     boolean(100, "wheel_speeds_available", IN, false, "True when the recorder supplies main-wheel speeds"),
     boolean(101, "friction_limited", OUT, false, "True when the braking of the described frame was limited by the runway's friction (antiskid cycling, wheel slip at its limit, or brake pressure near maximum while the deceleration does not follow): mu_braking then measures the runway; false: mu_braking is the friction used, a lower bound"),
     integer(102, "friction_limited_evidence", OUT, 0, "What decided friction_limited: 0 nothing recorded that could tell (not limited), 1 antiskid discrete, 2 wheel slip, 3 brake pressure"),
+    // ---- added with issue 9: real-time calibration ---------------------------
+    boolean(103, "online_calibration", PAR, false, "Calibrate the aircraft model on this flight in real time: fit on the approach and the free roll, freeze at brake application, apply the ground-roll factors to the braking estimate (docs/fmu.md, Real-time calibration). Off by default: the outputs are then the uncalibrated estimate and calibration_state is 0"),
+    integer(104, "calibration_state", OUT, 0, "Real-time calibration: 0 off (online_calibration false), 1 collecting the approach, 2 collecting the free roll, 3 frozen (brakes applied: the ground-roll factors are applied to the outputs); in estimate time (the frame estimate_time describes)"),
+    real(105, "mu_longitudinal_uncalibrated", OUT, NONE, NONE, 0.0, "mu_longitudinal with the aircraft file as it is (equal to mu_longitudinal unless calibration_state = 3)"),
+    real(106, "mu_braking_uncalibrated", OUT, NONE, NONE, 0.0, "mu_braking with the aircraft file as it is (equal to mu_braking unless calibration_state = 3)"),
+    real(107, "approach_lift_scale", OUT, NONE, NONE, 0.0, "Approach (airborne) configuration: lift scale (every CL term); the a priori value 1 until identified; reported, not applied to the ground roll"),
+    real(108, "approach_lift_scale_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of approach_lift_scale (the aircraft file's prior while not identified)"),
+    integer(109, "approach_lift_scale_status", OUT, 0, "approach_lift_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(110, "approach_drag_scale", OUT, NONE, NONE, 0.0, "Approach (airborne) configuration: drag scale (every CD term); the a priori value 1 until identified; reported, not applied to the ground roll"),
+    real(111, "approach_drag_scale_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of approach_drag_scale (the aircraft file's prior while not identified)"),
+    integer(112, "approach_drag_scale_status", OUT, 0, "approach_drag_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(113, "approach_thrust_scale", OUT, NONE, NONE, 0.0, "Approach (airborne) configuration: forward thrust scale; the a priori value 1 until identified; reported, not applied to the ground roll"),
+    real(114, "approach_thrust_scale_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of approach_thrust_scale (the aircraft file's prior while not identified)"),
+    integer(115, "approach_thrust_scale_status", OUT, 0, "approach_thrust_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(116, "approach_pitch_trim", OUT, NONE, NONE, 0.0, "Approach (airborne) configuration: pitching-moment trim added to cm0; the a priori value 0 until identified; reported, not applied to the ground roll"),
+    real(117, "approach_pitch_trim_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of approach_pitch_trim (the aircraft file's prior while not identified)"),
+    integer(118, "approach_pitch_trim_status", OUT, 0, "approach_pitch_trim: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(119, "approach_accel_bias_x", OUT, MPS2, NONE, 0.0, "Approach (airborne) configuration: x accelerometer bias, subtracted from specific_force_x; the a priori value 0 until identified; reported, not applied to the ground roll"),
+    real(120, "approach_accel_bias_x_sigma", OUT, MPS2, NONE, 0.0, "One-sigma uncertainty of approach_accel_bias_x (the aircraft file's prior while not identified)"),
+    integer(121, "approach_accel_bias_x_status", OUT, 0, "approach_accel_bias_x: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(122, "approach_accel_bias_z", OUT, MPS2, NONE, 0.0, "Approach (airborne) configuration: z accelerometer bias, subtracted from specific_force_z; the a priori value 0 until identified; reported, not applied to the ground roll"),
+    real(123, "approach_accel_bias_z_sigma", OUT, MPS2, NONE, 0.0, "One-sigma uncertainty of approach_accel_bias_z (the aircraft file's prior while not identified)"),
+    integer(124, "approach_accel_bias_z_status", OUT, 0, "approach_accel_bias_z: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(125, "ground_roll_drag_scale", OUT, NONE, NONE, 0.0, "Ground roll: drag scale in the ground configuration (every CD term), fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3"),
+    real(126, "ground_roll_drag_scale_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of ground_roll_drag_scale"),
+    integer(127, "ground_roll_drag_scale_status", OUT, 0, "ground_roll_drag_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(128, "ground_roll_spoiler_drag_scale", OUT, NONE, NONE, 0.0, "Ground roll: spoiler drag increment's own scale, additive to the drag scale, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3"),
+    real(129, "ground_roll_spoiler_drag_scale_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of ground_roll_spoiler_drag_scale"),
+    integer(130, "ground_roll_spoiler_drag_scale_status", OUT, 0, "ground_roll_spoiler_drag_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(131, "ground_roll_thrust_scale", OUT, NONE, NONE, 0.0, "Ground roll: forward (idle) thrust scale, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3"),
+    real(132, "ground_roll_thrust_scale_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of ground_roll_thrust_scale"),
+    integer(133, "ground_roll_thrust_scale_status", OUT, 0, "ground_roll_thrust_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(134, "ground_roll_reverse_thrust_scale", OUT, NONE, NONE, 0.0, "Ground roll: reverse thrust scale, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3"),
+    real(135, "ground_roll_reverse_thrust_scale_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of ground_roll_reverse_thrust_scale"),
+    integer(136, "ground_roll_reverse_thrust_scale_status", OUT, 0, "ground_roll_reverse_thrust_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(137, "ground_roll_accel_bias_x", OUT, MPS2, NONE, 0.0, "Ground roll: x accelerometer bias, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3"),
+    real(138, "ground_roll_accel_bias_x_sigma", OUT, MPS2, NONE, 0.0, "One-sigma uncertainty of ground_roll_accel_bias_x"),
+    integer(139, "ground_roll_accel_bias_x_status", OUT, 0, "ground_roll_accel_bias_x: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(140, "ground_roll_accel_bias_z", OUT, MPS2, NONE, 0.0, "Ground roll: z accelerometer bias, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3"),
+    real(141, "ground_roll_accel_bias_z_sigma", OUT, MPS2, NONE, 0.0, "One-sigma uncertainty of ground_roll_accel_bias_z"),
+    integer(142, "ground_roll_accel_bias_z_status", OUT, 0, "ground_roll_accel_bias_z: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(143, "ground_roll_correction", OUT, NEWTON, KN, 0.0, "The free roll's correction of drag less idle thrust (and x bias): the retarding force the ground-roll factors add at the free roll's mean frame, positive when the file's drag less thrust was too small; determined even when drag and thrust are not separated"),
+    real(144, "ground_roll_correction_sigma", OUT, NEWTON, KN, 0.0, "One-sigma uncertainty of ground_roll_correction, from the factors' full covariance"),
 ];
 
 /// Number of variables (and one more than the largest value reference).
@@ -598,7 +677,7 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
 
 /// Bump when the model's behaviour or its saved-state layout changes without
 /// a change to the table or the shipped aircraft file (both are hashed).
-pub const MODEL_REVISION: &str = "runway-friction-fmu model 4";
+pub const MODEL_REVISION: &str = "runway-friction-fmu model 5";
 
 const fn fnv1a(mut h: u64, bytes: &[u8]) -> u64 {
     let mut i = 0;

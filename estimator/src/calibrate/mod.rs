@@ -26,10 +26,12 @@
 
 pub mod factors;
 pub mod lsq;
+pub mod online;
 pub mod segments;
 
 pub use factors::{FactorKind, FactorSet};
 pub use lsq::{CalibrationLimits, FactorResult, FactorStatus};
+pub use online::{OnlineCalibrator, OnlineConfig, OnlineReport, OnlineState};
 pub use segments::{find_segments, Segment, SegmentKind};
 
 use crate::aircraft::Aircraft;
