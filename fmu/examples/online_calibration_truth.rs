@@ -10,7 +10,9 @@
 //!
 //! `cargo run --release -p runway-friction-fmu --example online_calibration_truth -- [seeds] [free_roll_s]`
 
-use estimator::calibrate::{estimate_calibrated, CalibrationConfig, FactorSet, OnlineCalibrator, OnlineConfig};
+use estimator::calibrate::{
+    estimate_calibrated, CalibrationConfig, FactorSet, OnlineCalibrator, OnlineConfig,
+};
 use estimator::{estimate_offline, Aircraft, Estimate, FdrSample};
 use runway_friction_sim::tyre::Surface;
 use runway_friction_sim::{estimator_config, run_landing, FdrConfig, RunOptions, Scenario};
@@ -43,7 +45,9 @@ fn perturbed(ac: &Aircraft) -> Aircraft {
 fn main() {
     let mut args = std::env::args().skip(1);
     let seeds: u64 = args.next().map_or(2, |s| s.parse().expect("seeds: an integer"));
-    let free_roll_s: f64 = args.next().map_or(4.0, |s| s.parse().expect("free roll: seconds"));
+    let free_roll_s: f64 = args
+        .next()
+        .map_or(4.0, |s| s.parse().expect("free roll: seconds"));
     let ac = Aircraft::default_bizjet();
     println!("free roll {free_roll_s} s; errors against the truth's main-gear tyre mu over full braking");
     println!("surface seed file | truth | uncalibrated | offline calibrated | online calibrated | online ground correction (N)");
@@ -69,17 +73,17 @@ fn main() {
             };
             let r = run_landing(&ac, &sc, &opts, |_| {}).expect("the landing runs");
             let (t0, t1) = (r.summary.full_braking_start_s, r.summary.full_braking_end_s);
-            let (fric, load) = r
-                .truth
-                .iter()
-                .filter(|t| t.time_s >= t0 && t.time_s <= t1)
-                .fold((0.0, 0.0), |(f, n), t| {
-                    let (a, b) = (&t.gear[1], &t.gear[2]);
-                    (
-                        f + a.longitudinal_friction_n + b.longitudinal_friction_n,
-                        n + a.normal_load_n + b.normal_load_n,
-                    )
-                });
+            let (fric, load) =
+                r.truth
+                    .iter()
+                    .filter(|t| t.time_s >= t0 && t.time_s <= t1)
+                    .fold((0.0, 0.0), |(f, n), t| {
+                        let (a, b) = (&t.gear[1], &t.gear[2]);
+                        (
+                            f + a.longitudinal_friction_n + b.longitudinal_friction_n,
+                            n + a.normal_load_n + b.normal_load_n,
+                        )
+                    });
             let truth = fric / load;
             let cfg = estimator_config(&ac, &sc, &opts).expect("config");
             let recorded: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();
@@ -100,9 +104,10 @@ fn main() {
                 ),
             ] {
                 let plain = estimate_offline(a.clone(), cfg.clone(), &samples).expect("estimate");
-                let (_, _, offline) =
-                    estimate_calibrated(&a, &cfg, &samples, &CalibrationConfig::default()).expect("calibrate");
-                let mut c = OnlineCalibrator::new(a.clone(), cfg.clone(), OnlineConfig::default()).expect("online");
+                let (_, _, offline) = estimate_calibrated(&a, &cfg, &samples, &CalibrationConfig::default())
+                    .expect("calibrate");
+                let mut c =
+                    OnlineCalibrator::new(a.clone(), cfg.clone(), OnlineConfig::default()).expect("online");
                 let online: Vec<Estimate> = samples.iter().map(|s| c.step(s)).collect();
                 let m = [
                     mean_braking(&plain, t0, t1),

@@ -327,10 +327,14 @@ fn run_fmu(l: &Landing, online: bool) -> Vec<Row> {
         .map(|i| if i < 6 { vr::APPROACH_FACTORS } else { vr::GROUND_ROLL_FACTORS - 18 } + 3 * i)
         .collect();
     let mut rows = Vec::new();
+    COUNT.with(|n| n.set(0));
     for (k, s) in l.samples.iter().enumerate() {
         set_inputs(&mut m, s);
         let t = t0 + k as f64 * dt;
-        assert_eq!(m.do_step("step", t, dt), Status::Ok);
+        COUNTING.with(|a| a.set(true));
+        let st = m.do_step("step", t, dt);
+        COUNTING.with(|a| a.set(false));
+        assert_eq!(st, Status::Ok);
         let mut r = [0.0; 3];
         m.get_real(
             "get",
@@ -360,6 +364,11 @@ fn run_fmu(l: &Landing, online: bool) -> Vec<Row> {
             factors,
         });
     }
+    assert_eq!(
+        COUNT.with(Cell::get),
+        0,
+        "allocations in DoStep (online_calibration = {online})"
+    );
     rows
 }
 
@@ -371,7 +380,8 @@ fn run_fmu(l: &Landing, online: bool) -> Vec<Row> {
 /// whole-recording mode) within 1e-5 in mean mu_braking: the FMU forms it
 /// from the stepped runs (affine in the factors except the per-gear split,
 /// a second-order term). With online_calibration off the outputs are the
-/// uncalibrated estimate, bit for bit, and the state is 0.
+/// uncalibrated estimate, bit for bit, and the state is 0. No DoStep
+/// allocates, calibration on or off.
 #[test]
 fn fmu_freezes_at_brake_application_and_matches_the_offline_calibrated_estimate() {
     let l = landing();
