@@ -14,7 +14,7 @@
 //! This is the reference the Python tests hold the FMU to.
 
 use estimator::{Aircraft, Body, Estimator, EstimatorConfig, EulerAngles, FdrSample, Vec3, MAX_ENGINES};
-use runway_friction_fmu::variables::{Causality, Start, VARIABLES};
+use runway_friction_fmu::variables::{self as vars, Causality, Start, VARIABLES};
 use std::collections::HashMap;
 use std::process::ExitCode;
 
@@ -157,12 +157,25 @@ fn run(input: &str, output: &str) -> Result<usize, String> {
         // Added with the friction-limited decision (value references 101, 102).
         vals.push(u8::from(e.friction_limited.limited).to_string());
         vals.push(e.friction_limited.evidence.code().to_string());
+        // Added with the real-time calibration (value references 104-144),
+        // off at the FMU's default parameters: state 0, the uncalibrated mu,
+        // every factor at its a priori value with sigma and status 0.
+        vals.push("0".into());
+        vals.push(format!("{:?}", e.mu_longitudinal));
+        vals.push(format!("{:?}", e.mu_braking));
+        for k in vars::APPROACH_FACTORS.iter().chain(&vars::GROUND_ROLL_FACTORS) {
+            vals.push(format!("{:?}", k.identity()));
+            vals.push(format!("{:?}", 0.0));
+            vals.push("0".into());
+        }
+        vals.push(format!("{:?}", 0.0));
+        vals.push(format!("{:?}", 0.0));
         out.push_str(&vals.join(","));
         out.push('\n');
         rows += 1;
     }
     // The columns written above follow the table's output order.
-    if outputs.len() != 9 + 7 + 3 + 1 + 2 {
+    if outputs.len() != 9 + 7 + 3 + 1 + 2 + 3 + 36 + 2 {
         return Err("the FMU output table changed; update examples/direct.rs".into());
     }
     std::fs::write(output, out).map_err(|e| format!("write {output}: {e}"))?;

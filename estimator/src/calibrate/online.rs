@@ -918,16 +918,22 @@ fn fit(
                 f.sigma = covariance[j][j].max(0.0).sqrt();
                 f.status = FactorStatus::Identified;
                 f.segment = Some(segment);
-                let ratio = f.sigma / prior.sigma[j];
-                if ratio > limits.max_posterior_prior_ratio {
-                    // Free only as part of the combination.
-                    let share = last
-                        .as_ref()
-                        .zip(final_shares)
-                        .and_then(|(s, (_, sh))| s.active[..s.n].iter().position(|&a| a == j).map(|p| sh[p]))
-                        .unwrap_or(0.0);
-                    f.reason = Some(FactorReason::InCombination { ratio, share });
-                    return f;
+                // What the flight narrowed (data and prior alone, the
+                // pruning's measure), not the propagated posterior sigma.
+                let own = last.as_ref().and_then(|s| {
+                    s.active[..s.n].iter().position(|&a| a == j).map(|p| {
+                        (
+                            s.own_sigma[p] / prior.sigma[j],
+                            final_shares.map_or(0.0, |(_, sh)| sh[p]),
+                        )
+                    })
+                });
+                if let (Some(_), Some((ratio, share))) = (combination, own) {
+                    if ratio > limits.max_posterior_prior_ratio {
+                        // Free only as part of the combination.
+                        f.reason = Some(FactorReason::InCombination { ratio, share });
+                        return f;
+                    }
                 }
                 let partner = (0..NF)
                     .filter(|&i| i != j && covariance[i][i] > 0.0 && covariance[j][j] > 0.0)
@@ -1495,9 +1501,14 @@ impl OnlineCalibrator {
         if !(nt.abs() > 1.0 && mn.abs() > 1.0) {
             return out;
         }
-        out.mu_longitudinal = lg / nt;
-        out.mu_lateral = out.lateral_friction_n / nt;
-        out.mu_braking = (lg - c_rr * ns) / mn;
+        let (mu, mu_lat, mu_b) = (lg / nt, out.lateral_friction_n / nt, (lg - c_rr * ns) / mn);
+        if !(mu.is_finite() && mu_lat.is_finite() && mu_b.is_finite()) {
+            // A stepped run without a finite estimate: the uncalibrated frame.
+            return *e0;
+        }
+        out.mu_longitudinal = mu;
+        out.mu_lateral = mu_lat;
+        out.mu_braking = mu_b;
         // J C J^T with the frozen covariance; J at the calibrated point.
         let mut jm = [0.0; NF];
         let mut jb = [0.0; NF];
@@ -1520,5 +1531,258 @@ impl OnlineCalibrator {
             out.mu_braking_sigma = (base.mu_braking_sigma.powi(2) + v1.max(0.0)).sqrt();
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::lsq::{self, Row};
+    use super::*;
+
+    const PRIOR: [f64; NF] = [0.05, 0.05, 0.05, 0.02, 0.02, 0.02, 0.02, 0.02];
+
+    /// Rows whose residual vanishes at `truth`, with a slow (autocorrelated)
+    /// deterministic disturbance of `noise` N.
+    fn rows(
+        truth: &[f64; NF],
+        columns: impl Fn(usize, usize) -> [f64; NF],
+        groups: &[usize],
+        n: usize,
+        noise: f64,
+    ) -> Vec<Row> {
+        let mut out = Vec::new();
+        for k in 0..n {
+            for &g in groups {
+                let a = columns(k, g);
+                let r0 = -(0..NF)
+                    .map(|j| a[j] * (truth[j] - FactorKind::ALL[j].identity()))
+                    .sum::<f64>()
+                    + noise * ((k as f64 * 0.31 + g as f64).sin() + 0.5 * (k as f64 * 2.39996).sin());
+                out.push(Row {
+                    group: g,
+                    kind: if g == 3 {
+                        SegmentKind::FreeRoll
+                    } else {
+                        SegmentKind::Airborne
+                    },
+                    frame: k,
+                    r0,
+                    a,
+                    rr_sens: if g == 3 { 150.0 } else { 0.0 },
+                });
+            }
+        }
+        out
+    }
+
+    fn accumulate(rows: &[Row]) -> Accumulator {
+        let mut acc = Accumulator::default();
+        let mut last = usize::MAX;
+        for r in rows {
+            acc.groups[r.group].add(r.frame as u64, r.r0, &r.a, r.rr_sens);
+            if r.frame != last {
+                acc.frames += 1;
+                last = r.frame;
+            }
+        }
+        acc
+    }
+
+    fn file_prior() -> Prior {
+        Prior {
+            mean: [0.0; NF],
+            sigma: PRIOR,
+        }
+    }
+
+    fn assert_same(rows: &[Row], prior: &[f64; NF]) {
+        let limits = CalibrationLimits::default();
+        let off = lsq::fit(rows, &[], 60_000.0, 2.0, &limits, prior);
+        let p = Prior {
+            mean: [0.0; NF],
+            sigma: *prior,
+        };
+        let on = fit(
+            &accumulate(rows),
+            &p,
+            &limits,
+            60_000.0,
+            2.0,
+            SegmentKind::Airborne,
+            &[false; NF],
+            None,
+        );
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (1.0 + a.abs().max(b.abs()));
+        for j in 0..NF {
+            let (a, b) = (&on.factors[j], &off.factors[j]);
+            assert_eq!(a.status, b.status, "{}: {a:?} vs {b:?}", b.name);
+            assert!(close(a.value, b.value), "{}: {} vs {}", b.name, a.value, b.value);
+            assert!(
+                close(a.sigma, b.sigma.unwrap()),
+                "{}: {} vs {:?}",
+                b.name,
+                a.sigma,
+                b.sigma
+            );
+            for i in 0..NF {
+                assert!(close(on.covariance[i][j], off.covariance[i][j]), "cov {i} {j}");
+            }
+        }
+        for g in 0..NG {
+            assert!(
+                close(on.group_rms[g], off.group_rms[g])
+                    || (on.group_rms[g].is_nan() && off.group_rms[g].is_nan()),
+                "group {g}: {} vs {}",
+                on.group_rms[g],
+                off.group_rms[g]
+            );
+        }
+    }
+
+    #[test]
+    fn sufficient_statistics_replay_the_offline_fit() {
+        let mut t: [f64; NF] = std::array::from_fn(|j| FactorKind::ALL[j].identity());
+        t[0] = 1.08; // lift
+        t[1] = 0.93; // drag
+        t[7] = 0.01; // trim
+                     // Airborne x, z, moment and a free roll, separable columns: identified.
+        let cols = |k: usize, g: usize| {
+            let x = k as f64 / 300.0;
+            let mut a = [0.0; NF];
+            a[0] = [200.0, -9000.0 * (1.0 + 0.2 * x), 3000.0, 50.0][g];
+            a[1] = [-2500.0 * (1.0 + x * x), 300.0, -800.0, -2000.0 * (1.0 - 0.5 * x)][g];
+            a[3] = [1500.0, 0.0, 400.0, 1200.0][g];
+            a[5] = [-6400.0, 0.0, 0.0, -6400.0][g];
+            a[7] = [0.0, 0.0, 90_000.0 * (1.0 + 0.3 * x), 0.0][g];
+            a
+        };
+        assert_same(&rows(&t, cols, &[0, 1, 2, 3], 300, 150.0), &PRIOR);
+        // Drag and thrust nearly collinear: the prior is kept for one of them,
+        // named with the other, and the others refitted.
+        let collinear = |k: usize, _g: usize| {
+            let mut a = [0.0; NF];
+            a[1] = -(2000.0 + (k % 5) as f64);
+            a[3] = 0.999 * (2000.0 + (k % 5) as f64);
+            a[0] = 40.0;
+            a
+        };
+        assert_same(&rows(&t, collinear, &[3], 200, 100.0), &PRIOR);
+        // A factor far outside its bounds, with a wide prior: at the bound.
+        let mut wide = PRIOR;
+        wide[1] = 0.6;
+        let mut t3 = t;
+        t3[1] = 3.0;
+        assert_same(&rows(&t3, cols, &[0, 1, 2, 3], 100, 10.0), &wide);
+    }
+
+    #[test]
+    fn the_combination_rule_fits_what_the_free_roll_sees() {
+        // Free roll: drag, idle thrust and x bias along nearly one direction.
+        let mut t: [f64; NF] = std::array::from_fn(|j| FactorKind::ALL[j].identity());
+        t[1] = 1.04;
+        let cols = |k: usize, _g: usize| {
+            let x = k as f64 / 40.0;
+            let mut a = [0.0; NF];
+            a[1] = -6500.0 * (1.0 - 0.05 * x);
+            a[3] = 3000.0;
+            a[5] = -6400.0;
+            a
+        };
+        // A file that declares its bias to 0.05 m/s^2: the combination's
+        // prior is wider than the drag's alone.
+        let mut prior = file_prior();
+        prior.sigma[5] = 0.05;
+        let r = rows(&t, cols, &[3], 20, 1300.0);
+        let acc = accumulate(&r);
+        let n = acc.groups[3].n;
+        let c: [f64; NF] = std::array::from_fn(|j| acc.groups[3].sa[j] / n);
+        let limits = CalibrationLimits::default();
+        let file_prior = || prior;
+        let per_factor = fit(
+            &acc,
+            &file_prior(),
+            &limits,
+            60_000.0,
+            2.0,
+            SegmentKind::FreeRoll,
+            &[false; NF],
+            None,
+        );
+        // Factor by factor: nothing narrowed enough, every prior kept.
+        assert!(per_factor
+            .factors
+            .iter()
+            .all(|f| f.status == FactorStatus::PriorKept));
+        let comb = fit(
+            &acc,
+            &file_prior(),
+            &limits,
+            60_000.0,
+            2.0,
+            SegmentKind::FreeRoll,
+            &[false; NF],
+            Some(&c),
+        );
+        assert!(comb.combination_ratio <= 0.8, "{}", comb.combination_ratio);
+        let drag = comb.factor(FactorKind::DragScale);
+        assert_eq!(drag.status_code(), 2, "{drag:?}");
+        // The combination (the correction of the mean frame) is recovered.
+        let fitted: f64 = (0..NF)
+            .map(|j| c[j] * (comb.factors[j].value - FactorKind::ALL[j].identity()))
+            .sum();
+        let want: f64 = (0..NF)
+            .map(|j| c[j] * (t[j] - FactorKind::ALL[j].identity()))
+            .sum();
+        let sigma: f64 = (0..NF)
+            .flat_map(|i| (0..NF).map(move |j| (i, j)))
+            .map(|(i, j)| c[i] * comb.covariance[i][j] * c[j])
+            .sum::<f64>()
+            .sqrt();
+        assert!(
+            (fitted - want).abs() < 3.0 * sigma,
+            "{fitted} vs {want} +- {sigma}"
+        );
+        // MAP: pulled towards the prior by about (posterior/prior variance),
+        // but on the right side.
+        assert!(fitted * want > 0.0, "{fitted} vs {want}");
+        let off: f64 = (0..NF)
+            .map(|j| c[j] * (per_factor.factors[j].value - FactorKind::ALL[j].identity()))
+            .sum();
+        assert_eq!(off, 0.0, "factor by factor nothing is applied");
+        // With ten times the information the combination is recovered.
+        let acc = accumulate(&rows(&t, cols, &[3], 200, 1300.0 / 10f64.sqrt()));
+        let comb = fit(
+            &acc,
+            &file_prior(),
+            &limits,
+            60_000.0,
+            2.0,
+            SegmentKind::FreeRoll,
+            &[false; NF],
+            Some(&c),
+        );
+        let fitted: f64 = (0..NF)
+            .map(|j| c[j] * (comb.factors[j].value - FactorKind::ALL[j].identity()))
+            .sum();
+        assert!((fitted - want).abs() < 0.2 * want.abs(), "{fitted} vs {want}");
+    }
+
+    #[test]
+    fn fixed_size_inverse_is_the_inverse() {
+        let mut a = [[0.0; NF]; NF];
+        for i in 0..5 {
+            for j in 0..5 {
+                a[i][j] = 1.0 / (1.0 + i as f64 + j as f64) + if i == j { 1.0 } else { 0.0 };
+            }
+        }
+        let inv = spd_inverse(&a, 5).unwrap();
+        for i in 0..5 {
+            for j in 0..5 {
+                let p: f64 = (0..5).map(|k| a[i][k] * inv[k][j]).sum();
+                assert!((p - if i == j { 1.0 } else { 0.0 }).abs() < 1e-12);
+            }
+        }
+        a[2][2] = -1.0;
+        assert!(spd_inverse(&a, 5).is_none());
     }
 }
