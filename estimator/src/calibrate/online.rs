@@ -1567,7 +1567,7 @@ mod tests {
                     },
                     frame: k,
                     r0,
-                    a,
+                    a: std::array::from_fn(|j| if j < NF { a[j] } else { 0.0 }),
                     rr_sens: if g == 3 { 150.0 } else { 0.0 },
                 });
             }
@@ -1579,7 +1579,8 @@ mod tests {
         let mut acc = Accumulator::default();
         let mut last = usize::MAX;
         for r in rows {
-            acc.groups[r.group].add(r.frame as u64, r.r0, &r.a, r.rr_sens);
+            let a: [f64; NF] = std::array::from_fn(|j| r.a[j]);
+            acc.groups[r.group].add(r.frame as u64, r.r0, &a, r.rr_sens);
             if r.frame != last {
                 acc.frames += 1;
                 last = r.frame;
@@ -1597,7 +1598,8 @@ mod tests {
 
     fn assert_same(rows: &[Row], prior: &[f64; NF]) {
         let limits = CalibrationLimits::default();
-        let off = lsq::fit(rows, &[], 60_000.0, 2.0, &limits, prior);
+        let wide: [f64; lsq::NP] = std::array::from_fn(|j| if j < NF { prior[j] } else { 0.05 });
+        let off = lsq::fit(rows, &[], 60_000.0, 2.0, &limits, &wide);
         let p = Prior {
             mean: [0.0; NF],
             sigma: *prior,
