@@ -9,7 +9,7 @@
 //! recorder with noise, quantisation and bias).
 
 use estimator::calibrate::{
-    calibrate, Calibration, CalibrationConfig, FactorKind, FactorSet, FactorStatus, OnlineCalibrator,
+    calibrate, Calibration, FactorKind, FactorResult, FactorSet, FactorStatus, OnlineCalibrator,
     OnlineConfig, OnlineState,
 };
 use estimator::{estimate_offline, Aircraft, Estimate, EstimatorConfig, FdrSample};
@@ -106,10 +106,21 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * (1.0 + a.abs().max(b.abs()))
 }
 
+/// The offline factor the configuration `what` uses: the approach's own
+/// (`airborne_*`) for the lift, drag, thrust and trim on the approach, the
+/// ground roll's otherwise.
+fn offline_factor<'a>(what: &str, offline: &'a Calibration, k: FactorKind) -> &'a FactorResult {
+    let own = offline.airborne_factors.iter().find(|f| f.kind == k);
+    match own {
+        Some(f) if what == "approach" => f,
+        _ => offline.factor(k),
+    }
+}
+
 fn compare(what: &str, online: &estimator::calibrate::online::ConfigFit, offline: &Calibration, tol: f64) {
     let mut identified = 0;
     for k in FactorKind::ALL {
-        let (on, off) = (online.factor(k), offline.factor(k));
+        let (on, off) = (online.factor(k), offline_factor(what, offline, k));
         assert_eq!(on.status, off.status, "{what} {}: {on:?} vs {off:?}", k.name());
         assert!(
             close(on.value, off.value, tol),
@@ -156,36 +167,36 @@ fn compare(what: &str, online: &estimator::calibrate::online::ConfigFit, offline
     );
 }
 
-/// The online fit per configuration equals the offline `calibrate` on the
-/// frames of that configuration alone: the approach against `calibrate` on
-/// the recording cut at touchdown, the free roll against `calibrate` with
-/// `use_airborne = false` on the recording cut after the brake application.
-/// Both start `h` frames in (the delay): the offline estimate extends the
-/// record's first frame backwards, so its first `h` frames have estimates
-/// the causal one cannot have. Tolerance 1e-9 (relative): the same rows
-/// and the same algebra, summed in another order (sufficient statistics
-/// against the rows, a hand-written Cholesky against nalgebra's).
+/// The online fit equals the offline `calibrate` on the same frames: the
+/// recording cut after the brake application (where the online fit
+/// freezes), starting `h` frames in (the delay: the offline estimate
+/// extends the record's first frame backwards, so its first `h` frames have
+/// estimates the causal one cannot have). Both configurations: the
+/// approach's own factors against `airborne_factors`, the ground roll's
+/// against `factors`. Tolerance 1e-9 (relative): the same rows in the same
+/// statistics and solver, accumulated in another grouping (the online
+/// tentative accumulator of a run's first second, merged).
 #[test]
 fn online_fit_equals_offline_calibrate_on_the_same_frames() {
     let l = landing();
     let h = l.cfg.window_samples().unwrap() / 2;
-    let (td, kb) = events(l);
+    let (_, kb) = events(l);
     let online = OnlineConfig {
-        chain_approach: false,
         ground_combination: false,
         ..OnlineConfig::default()
     };
     let (c, _) = run_online(l, online.clone());
     assert_eq!(c.state(), OnlineState::Frozen);
     let rep = c.report();
-    let (air, _) = calibrate(&l.ac, &l.cfg, &l.samples[h..td], &online.calibration_config()).unwrap();
-    compare("approach", &rep.approach, &air, 1e-9);
-    let ground_cfg = CalibrationConfig {
-        use_airborne: false,
-        ..online.calibration_config()
-    };
-    let (ground, _) = calibrate(&l.ac, &l.cfg, &l.samples[h..kb + 4 * h], &ground_cfg).unwrap();
-    compare("ground roll", &rep.ground, &ground, 1e-9);
+    let (off, _) = calibrate(
+        &l.ac,
+        &l.cfg,
+        &l.samples[h..kb + 4 * h],
+        &online.calibration_config(),
+    )
+    .unwrap();
+    compare("approach", &rep.approach, &off, 1e-9);
+    compare("ground roll", &rep.ground, &off, 1e-9);
     // The free roll fits drag less thrust: the combination is determined.
     assert!(rep.ground_correction_sigma_n > 0.0 && rep.ground_correction_n.is_finite());
     println!(
@@ -211,13 +222,21 @@ fn online_fit_equals_offline_calibrate_on_the_same_frames() {
         "default: ground correction {:.0} +- {:.0} N, combination posterior/prior sigma {:.3}",
         d.ground_correction_n, d.ground_correction_sigma_n, d.ground.combination_ratio
     );
-    // The free roll narrows the drag-less-thrust combination (8 s free roll).
-    assert!(
-        d.ground.combination_ratio <= 0.8,
-        "{}",
-        d.ground.combination_ratio
+    // The combination rule: with the rolling-resistance nuisance fitted
+    // alongside, the free roll narrows drag less thrust less than it would
+    // alone; the rule keeps the combination's factors free exactly when its
+    // posterior sigma is at most 0.8 of its prior's.
+    let ratio = d.ground.combination_ratio;
+    assert!(ratio.is_finite() && ratio > 0.0 && ratio < 1.0, "{ratio}");
+    assert_eq!(
+        ratio <= 0.8,
+        d.ground.factor(FactorKind::DragScale).status_code() == 2,
+        "combination ratio {ratio}"
     );
-    assert!(d.ground.factor(FactorKind::DragScale).status_code() == 2);
+    if ratio > 0.8 {
+        // Not narrowed: the default is the offline rule, factor by factor.
+        assert_eq!(d.ground.set(), rep.ground.set());
+    }
 }
 
 #[test]
@@ -374,16 +393,13 @@ fn run_fmu(l: &Landing, online: bool) -> Vec<Row> {
 
 /// Approach, free roll, braking through the FMU: the state goes 1 -> 2 -> 3,
 /// freezing at the estimate of the brake-application frame; the factor
-/// outputs do not change after it; the calibrated braking mu over the
-/// braking equals the offline estimate with the same ground-roll factors
-/// applied (`estimate_offline` with the frozen factor set, the zero-phase
-/// whole-recording mode) within 1e-5 in mean mu_braking: the FMU forms it
-/// from the stepped runs (affine in the factors except the per-gear split,
-/// a second-order term). With online_calibration off the outputs are the
+/// outputs do not change after it and are the calibrator's report; the
+/// braking mu is the calibrator's own output, bit for bit (uncalibrated
+/// before the freeze). With online_calibration off the outputs are the
 /// uncalibrated estimate, bit for bit, and the state is 0. No DoStep
 /// allocates, calibration on or off.
 #[test]
-fn fmu_freezes_at_brake_application_and_matches_the_offline_calibrated_estimate() {
+fn fmu_freezes_at_brake_application_and_outputs_the_calibrator() {
     let l = landing();
     let (_, kb) = events(l);
     let t_brake = l.samples[kb].time_s;
@@ -405,29 +421,63 @@ fn fmu_freezes_at_brake_application_and_matches_the_offline_calibrated_estimate(
     // Frozen factors do not move.
     let f3 = &rows[first(3)].factors;
     assert!(rows[first(3)..].iter().all(|r| &r.factors == f3));
-    // ... and were still moving during the free roll (they are being fitted).
-    let free: Vec<&Row> = rows.iter().filter(|r| r.state == 2).collect();
-    assert!(free.first().unwrap().factors[6..] != free.last().unwrap().factors[6..]);
+    // ... and were being fitted before (the approach's lift and drag move).
+    let approach: Vec<&Row> = rows.iter().filter(|r| r.state == 1).collect();
+    assert!(approach[approach.len() / 2].factors[..6] != approach.last().unwrap().factors[..6]);
     // Before the freeze the outputs are the uncalibrated estimate.
     assert!(rows[..first(3)]
         .iter()
         .all(|r| r.mu_b.to_bits() == r.mu_b_uncal.to_bits()));
-    // The same frozen factors offline.
-    let c = {
-        let mut c = OnlineCalibrator::new(l.ac.clone(), l.cfg.clone(), OnlineConfig::default()).unwrap();
-        l.samples.iter().for_each(|s| {
-            c.step(s);
-        });
-        c
+    // The calibrator itself on the same frames.
+    let mut c = OnlineCalibrator::new(l.ac.clone(), l.cfg.clone(), OnlineConfig::default()).unwrap();
+    let direct: Vec<Estimate> = l.samples.iter().map(|s| c.step(s)).collect();
+    let set: FactorSet = c.report().ground.set();
+    for (i, k) in vars::GROUND_ROLL_FACTORS.iter().enumerate() {
+        assert_eq!(f3[6 + i].0, set.get(*k), "{} output", k.name());
+    }
+    let braking: Vec<(&Row, &Estimate)> = rows
+        .iter()
+        .zip(&direct)
+        .filter(|(r, _)| r.state == 3 && r.valid)
+        .collect();
+    assert!(braking.len() > 20, "{} braking frames", braking.len());
+    assert!(braking
+        .iter()
+        .all(|(r, e)| r.mu_b.to_bits() == e.mu_braking.to_bits()));
+    // Off: state 0 and the uncalibrated estimate.
+    let off = run_fmu(l, false);
+    assert!(off.iter().all(|r| r.state == 0));
+    assert!(off.iter().zip(&rows).all(
+        |(a, b)| a.mu_b.to_bits() == b.mu_b_uncal.to_bits() && a.mu_b.to_bits() == a.mu_b_uncal.to_bits()
+    ));
+}
+
+/// The calibrated estimate after the freeze equals the offline estimate
+/// with the same ground-roll factors applied (`estimate_offline` with the
+/// frozen factor set, the zero-phase whole-recording mode) within 1e-5 in
+/// mean mu_braking: the calibrator forms it from the stepped runs (affine
+/// in the factors except the per-gear split, a second-order term). On this
+/// landing the default limits keep every ground factor at its prior (the
+/// file is the truth's: the free roll narrows drag less thrust to 0.86 of
+/// its prior, not 0.8), so the check runs with the limit at 0.9, where the
+/// free roll's factors are applied.
+#[test]
+fn calibrated_estimate_equals_the_offline_estimate_with_the_frozen_factors() {
+    let l = landing();
+    let online = OnlineConfig {
+        limits: estimator::calibrate::CalibrationLimits {
+            max_posterior_prior_ratio: 0.9,
+            ..Default::default()
+        },
+        ..OnlineConfig::default()
     };
+    let (c, out) = run_online(l, online);
+    assert_eq!(c.state(), OnlineState::Frozen);
     let set: FactorSet = c.report().ground.set();
     assert!(
         set != FactorSet::default(),
         "the ground roll calibrated something"
     );
-    for (i, k) in vars::GROUND_ROLL_FACTORS.iter().enumerate() {
-        assert_eq!(f3[6 + i].0, set.get(*k), "{} output", k.name());
-    }
     let calibrated = estimate_offline(
         set.apply_to_aircraft(&l.ac),
         l.cfg.clone(),
@@ -435,41 +485,44 @@ fn fmu_freezes_at_brake_application_and_matches_the_offline_calibrated_estimate(
     )
     .unwrap();
     let uncal = estimate_offline(l.ac.clone(), l.cfg.clone(), &l.samples).unwrap();
-    let mean = |f: &dyn Fn(&Row, usize) -> Option<f64>| {
-        let v: Vec<f64> = rows.iter().enumerate().filter_map(|(k, r)| f(r, k)).collect();
-        (v.iter().sum::<f64>() / v.len() as f64, v.len())
-    };
-    // Offline estimates by time (the FMU's row k describes frame k - h).
+    let (_, kb) = events(l);
+    let t_brake = l.samples[kb].time_s;
     let at = |t: f64, e: &[Estimate]| {
         e.iter()
             .find(|x| (x.time_s - t).abs() < 1e-9)
             .map(|x| x.mu_braking)
     };
-    let braking = |r: &Row| r.state == 3 && r.valid;
-    let (fmu_cal, n) = mean(&|r, _| braking(r).then_some(r.mu_b));
-    let (off_cal, n2) = mean(&|r, _| braking(r).then(|| at(r.t, &calibrated)).flatten());
-    let (fmu_uncal, _) = mean(&|r, _| braking(r).then_some(r.mu_b_uncal));
-    let (off_uncal, _) = mean(&|r, _| braking(r).then(|| at(r.t, &uncal)).flatten());
-    assert_eq!(n, n2);
-    assert!(n > 20, "{n} braking frames");
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let frames: Vec<&Estimate> = out
+        .iter()
+        .filter(|e| {
+            e.valid
+                && e.time_s >= t_brake
+                && l.samples
+                    .iter()
+                    .any(|s| (s.time_s - e.time_s).abs() < 1e-9 && braking(s, &l.cfg))
+        })
+        .collect();
+    assert!(frames.len() > 20, "{} braking frames", frames.len());
+    let on: Vec<f64> = frames.iter().map(|e| e.mu_braking).collect();
+    let off: Vec<f64> = frames
+        .iter()
+        .map(|e| at(e.time_s, &calibrated).expect("same frame"))
+        .collect();
+    let un: Vec<f64> = frames
+        .iter()
+        .map(|e| at(e.time_s, &uncal).expect("same frame"))
+        .collect();
+    let (on, off, un) = (mean(&on), mean(&off), mean(&un));
     println!(
-        "mean mu_braking over {n} braking frames: FMU calibrated {fmu_cal:.7}, offline {off_cal:.7}; uncalibrated FMU {fmu_uncal:.7}, offline {off_uncal:.7}"
+        "mean mu_braking over {} braking frames: online calibrated {on:.7}, offline with the frozen factors {off:.7}, uncalibrated {un:.7}",
+        frames.len()
     );
+    assert!((on - off).abs() < 1e-5, "{on} vs {off}");
     assert!(
-        (fmu_uncal - off_uncal).abs() < 1e-9,
-        "uncalibrated: causal = zero-phase inside the record"
-    );
-    assert!((fmu_cal - off_cal).abs() < 1e-5, "{fmu_cal} vs {off_cal}");
-    assert!(
-        (fmu_cal - fmu_uncal).abs() > 1e-4,
+        (on - un).abs() > 1e-4,
         "calibration changed nothing: the comparison would not test it"
     );
-    // Off: state 0 and the uncalibrated estimate.
-    let off = run_fmu(l, false);
-    assert!(off.iter().all(|r| r.state == 0));
-    assert!(off.iter().zip(&rows).all(
-        |(a, b)| a.mu_b.to_bits() == b.mu_b_uncal.to_bits() && a.mu_b.to_bits() == a.mu_b_uncal.to_bits()
-    ));
 }
 
 /// The FMU state round trip keeps the calibrator: a run restored mid-free-

@@ -32,10 +32,12 @@
 //! nuisance marginalised) plus the fixed factors' prior variance propagated
 //! through the cross terms; the full matrix is returned.
 
+// Matrix code on fixed-size arrays: index loops read as the algebra.
+#![allow(clippy::needless_range_loop)]
+
 use super::factors::{FactorKind, FactorSet};
 use super::segments::{Segment, SegmentKind};
-use nalgebra::{DMatrix, DVector};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The factors applied to the ground roll ([`FactorKind::ALL`]).
 pub const NF: usize = FactorKind::ALL.len();
@@ -61,7 +63,8 @@ pub const AIRBORNE_NAMES: [&str; 4] = [
 /// All parameters of the fit: the [`NF`] ground-roll factors, then the
 /// airborne configuration's.
 pub const NP: usize = NF + AIRBORNE_KINDS.len();
-const NG: usize = super::GROUPS.len();
+/// Equation groups ([`super::GROUPS`]).
+pub const NG: usize = super::GROUPS.len();
 
 /// The factor kind of parameter `j` (its identity, step and bounds).
 pub fn param_kind(j: usize) -> FactorKind {
@@ -86,12 +89,30 @@ pub fn airborne_index(k: FactorKind) -> Option<usize> {
     AIRBORNE_KINDS.iter().position(|a| *a == k).map(|p| NF + p)
 }
 
+/// An airborne row's columns per configuration: the approach's own lift,
+/// drag, thrust and trim ([`AIRBORNE_KINDS`]) take the ground-roll
+/// factors' columns, and the spoiler increment (the ground configuration's)
+/// is zero. `a` holds the columns of [`FactorKind::ALL`] in its first
+/// [`NF`] entries.
+pub fn to_airborne_columns(a: &mut [f64; NP]) {
+    for (p, k) in AIRBORNE_KINDS.iter().enumerate() {
+        let g = ground_index(*k);
+        (a[NF + p], a[g]) = (a[g], 0.0);
+    }
+    a[ground_index(FactorKind::GroundDragScale)] = 0.0;
+}
+
+/// Parameter index of a ground-roll factor (its position in [`FactorKind::ALL`]).
+pub fn ground_index(k: FactorKind) -> usize {
+    FactorKind::ALL.iter().position(|x| *x == k).unwrap_or(0)
+}
+
 /// Reason given for a factor whose term never appears.
 pub const ZERO_TERM: &str =
     "its term is zero in every calibration frame (e.g. spoilers stowed, no reverse thrust, no thrust recorded)";
 
 /// Thresholds and bounds (state them in reports).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CalibrationLimits {
     /// A factor whose posterior sigma is above this fraction of its prior
     /// sigma is "not identified by this flight": the data have added less
@@ -140,7 +161,7 @@ pub struct Row {
     pub rr_sens: f64,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FactorStatus {
     /// The posterior is markedly narrower than the prior: the flight
@@ -206,64 +227,471 @@ pub struct Fit {
     pub notes: Vec<String>,
 }
 
-#[derive(Clone)]
+/// The parameters and the rolling-resistance nuisance (index [`RR`]): the
+/// columns the sufficient statistics are kept over.
+pub const NE: usize = NP + 1;
+/// Index of the rolling-resistance nuisance (its column `rr_sens`: per
+/// sigma of the file's rolling resistance; prior one sigma).
+const RR: usize = NP;
+
+/// Sufficient statistics of one equation group's rows: the residual sum of
+/// squares and the lag-1 autocorrelation at any parameter offsets are
+/// quadratic forms in them, so the fit needs nothing else. Fixed size,
+/// allocation-free, mergeable (the real-time calibrator keeps them).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct GroupStats {
+    /// Rows.
+    pub n: f64,
+    /// Contiguous runs of frames (the correlation inflation's cap).
+    runs: usize,
+    s00: f64,
+    sa0: [f64; NE],
+    saa: [[f64; NE]; NE],
+    /// Sum of the columns (the group's mean column).
+    sa: [f64; NE],
+    /// Largest |column| (a term that is zero in every row).
+    amax: [f64; NE],
+    /// Lag-1 pairs (consecutive frames): sum r0_i r0_j, sum (a_i r0_j +
+    /// a_j r0_i), sum a_i a_j^T, and the pair means of the lag-0 terms.
+    p00: f64,
+    pa0: [f64; NE],
+    paa: [[f64; NE]; NE],
+    d00: f64,
+    da0: [f64; NE],
+    daa: [[f64; NE]; NE],
+    last: Option<(u64, f64, [f64; NE])>,
+}
+
+impl GroupStats {
+    /// Add one row: residual `r0` and its columns (the parameters, then the
+    /// rolling-resistance sensitivity).
+    pub fn add(&mut self, frame: u64, r0: f64, a: &[f64; NE]) {
+        self.n += 1.0;
+        self.s00 += r0 * r0;
+        for i in 0..NE {
+            self.sa0[i] += a[i] * r0;
+            self.sa[i] += a[i];
+            self.amax[i] = self.amax[i].max(a[i].abs());
+            for j in 0..NE {
+                self.saa[i][j] += a[i] * a[j];
+            }
+        }
+        match self.last {
+            Some((f, r1, a1)) if frame == f + 1 => {
+                self.p00 += r1 * r0;
+                self.d00 += 0.5 * (r1 * r1 + r0 * r0);
+                for i in 0..NE {
+                    self.pa0[i] += a1[i] * r0 + a[i] * r1;
+                    self.da0[i] += 0.5 * (a1[i] * r1 + a[i] * r0);
+                    for j in 0..NE {
+                        self.paa[i][j] += a1[i] * a[j];
+                        self.daa[i][j] += 0.5 * (a1[i] * a1[j] + a[i] * a[j]);
+                    }
+                }
+            }
+            _ => self.runs += 1,
+        }
+        self.last = Some((frame, r0, *a));
+    }
+
+    /// Append `o`, whose rows follow these (its first row does not pair
+    /// with this one's last).
+    pub fn merge(&mut self, o: &GroupStats) {
+        if o.n == 0.0 {
+            return;
+        }
+        self.n += o.n;
+        self.runs += o.runs;
+        self.s00 += o.s00;
+        self.p00 += o.p00;
+        self.d00 += o.d00;
+        for i in 0..NE {
+            self.sa0[i] += o.sa0[i];
+            self.sa[i] += o.sa[i];
+            self.amax[i] = self.amax[i].max(o.amax[i]);
+            self.pa0[i] += o.pa0[i];
+            self.da0[i] += o.da0[i];
+            for j in 0..NE {
+                self.saa[i][j] += o.saa[i][j];
+                self.paa[i][j] += o.paa[i][j];
+                self.daa[i][j] += o.daa[i][j];
+            }
+        }
+        self.last = o.last;
+    }
+
+    /// The mean column of the rows (parameters only).
+    pub fn mean_column(&self) -> [f64; NP] {
+        std::array::from_fn(|j| if self.n > 0.0 { self.sa[j] / self.n } else { 0.0 })
+    }
+
+    /// RMS residual and correlation inflation `(1 + rho) / (1 - rho)`
+    /// (at most the frames per contiguous run) at offsets `x`.
+    fn stats(&self, x: &[f64; NE]) -> (f64, f64) {
+        if self.n == 0.0 {
+            return (f64::NAN, 1.0);
+        }
+        let quad = |c: f64, l: &[f64; NE], q: &[[f64; NE]; NE], two: f64| {
+            let mut s = c;
+            for i in 0..NE {
+                s += two * x[i] * l[i];
+                for j in 0..NE {
+                    s += x[i] * q[i][j] * x[j];
+                }
+            }
+            s
+        };
+        let ss = quad(self.s00, &self.sa0, &self.saa, 2.0).max(0.0);
+        let num = quad(self.p00, &self.pa0, &self.paa, 1.0);
+        let den = quad(self.d00, &self.da0, &self.daa, 2.0);
+        let rho = if den > 0.0 {
+            (num / den).clamp(0.0, 0.99)
+        } else {
+            0.0
+        };
+        // At most the frames per contiguous run: a correlation time longer
+        // than the run (a slow model error) still leaves each run one
+        // sample of its mean, which the AR(1) formula would count as less.
+        let cap = (self.n / self.runs.max(1) as f64).max(1.0);
+        ((ss / self.n).sqrt(), ((1.0 + rho) / (1.0 - rho)).min(cap))
+    }
+}
+
+/// Position of a segment kind in [`Stats`]' attribution.
+fn kind_index(k: SegmentKind) -> usize {
+    match k {
+        SegmentKind::Airborne => 0,
+        SegmentKind::FreeRoll => 1,
+        SegmentKind::Standing => 2,
+    }
+}
+
+const KINDS: [SegmentKind; 3] = [
+    SegmentKind::Airborne,
+    SegmentKind::FreeRoll,
+    SegmentKind::Standing,
+];
+
+/// The sufficient statistics of a set of rows, per equation group, and
+/// per segment kind the information each parameter gets (the attribution).
+/// What [`fit`] feeds its rows into and [`fit_stats`] solves from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Stats {
+    pub groups: [GroupStats; NG],
+    /// Per segment kind and group: sum a_j^2.
+    kind_aa: [[[f64; NP]; NG]; 3],
+    /// Frames (kept by the caller: a frame may give several rows).
+    pub frames: usize,
+}
+
+impl Stats {
+    /// Add one row (see [`Row`]).
+    pub fn add(&mut self, group: usize, kind: SegmentKind, frame: u64, r0: f64, a: &[f64; NP], rr_sens: f64) {
+        let mut e = [0.0; NE];
+        e[..NP].copy_from_slice(a);
+        e[RR] = rr_sens;
+        self.groups[group].add(frame, r0, &e);
+        let k = &mut self.kind_aa[kind_index(kind)][group];
+        for j in 0..NP {
+            k[j] += a[j] * a[j];
+        }
+    }
+
+    /// Append `o` (rows that follow these).
+    pub fn merge(&mut self, o: &Stats) {
+        for g in 0..NG {
+            self.groups[g].merge(&o.groups[g]);
+            for k in 0..3 {
+                for j in 0..NP {
+                    self.kind_aa[k][g][j] += o.kind_aa[k][g][j];
+                }
+            }
+        }
+        self.frames += o.frames;
+    }
+
+    pub fn rows(&self) -> f64 {
+        self.groups.iter().map(|g| g.n).sum()
+    }
+
+    fn amax(&self, j: usize) -> f64 {
+        self.groups.iter().map(|g| g.amax[j]).fold(0.0, f64::max)
+    }
+}
+
+/// Why a parameter kept its prior or what limits it; no strings (the
+/// real-time fit allocates nothing): [`FactorReason::describe`] words it.
+/// Partners are parameter indices ([`param_name`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum FactorReason {
+    /// No rows at all.
+    NoSegment,
+    /// Its term is zero in every row ([`ZERO_TERM`]).
+    ZeroTerm,
+    /// The data alone determine it to `own_sigma` only, no better than the prior.
+    TooLittleInformation {
+        ratio: f64,
+        prior_sigma: f64,
+        own_sigma: f64,
+    },
+    /// Not narrowed enough, and no other free factor to name.
+    NotNarrowed {
+        ratio: f64,
+        prior_sigma: f64,
+        own_sigma: f64,
+    },
+    /// Cannot be told from `partner` (column correlation).
+    CannotBeToldFrom {
+        ratio: f64,
+        prior_sigma: f64,
+        partner: usize,
+        correlation: f64,
+        condition_number: f64,
+    },
+    /// Not narrowed on its own (posterior sigma `ratio` of the prior's), but
+    /// part of the combination the fit was told to judge (the free roll's
+    /// drag less idle thrust and x bias), with `share` of its prior
+    /// variance: fitted with it, the prior splitting the combination.
+    InCombination { ratio: f64, share: f64 },
+    /// Identified, but only in combination with `partner` (posterior correlation).
+    PartlyIdentified { partner: usize, correlation: f64 },
+    /// Fitted outside the bounds: fixed at the bound.
+    AtBound { fitted: f64, bound: f64 },
+    /// No solution.
+    NoSolution,
+}
+
+impl FactorReason {
+    pub fn describe(&self) -> String {
+        let head = |ratio: f64, prior: f64| {
+            format!("not identified by this flight: prior kept (posterior sigma {ratio:.2} of the prior {prior:.3e})")
+        };
+        match *self {
+            FactorReason::NoSegment => {
+                "no calibration segment (airborne, free roll or standing) in the recording".into()
+            }
+            FactorReason::ZeroTerm => ZERO_TERM.into(),
+            FactorReason::TooLittleInformation {
+                ratio,
+                prior_sigma,
+                own_sigma,
+            } => format!(
+                "{}: the data alone determine it to {own_sigma:.3e} only, no better than the prior",
+                head(ratio, prior_sigma)
+            ),
+            FactorReason::NotNarrowed {
+                ratio,
+                prior_sigma,
+                own_sigma,
+            } => format!("{}: the data alone determine it to {own_sigma:.3e}", head(ratio, prior_sigma)),
+            FactorReason::CannotBeToldFrom {
+                ratio,
+                prior_sigma,
+                partner,
+                correlation,
+                condition_number,
+            } => format!(
+                "{}: cannot be told from {} (column correlation {correlation:.3}; condition number {condition_number:.0} of the factors still free)",
+                head(ratio, prior_sigma),
+                param_name(partner)
+            ),
+            FactorReason::InCombination { ratio, share } => format!(
+                "identified in combination only: the free roll determines drag less idle thrust (and x bias) together; this factor's posterior sigma is {ratio:.2} of its prior, it carries {:.0} % of the combination's prior variance and takes its prior-weighted part of the correction",
+                100.0 * share
+            ),
+            FactorReason::PartlyIdentified { partner, correlation } => format!(
+                "partly identified: posterior correlation {correlation:.2} with {}, only their combination is determined",
+                param_name(partner)
+            ),
+            FactorReason::AtBound { fitted, bound } => {
+                format!("fitted {fitted:.4} outside the bounds: fixed at {bound}")
+            }
+            FactorReason::NoSolution => "no solution".into(),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
 enum State {
     Free,
-    Prior(String),
-    Bound(f64, String),
+    Prior(FactorReason),
+    Bound(f64, FactorReason),
+}
+
+/// Fixed-size Cholesky inverse; `None` when not positive definite.
+fn spd_inverse(a: &[[f64; NE]; NE]) -> Option<[[f64; NE]; NE]> {
+    let mut l = [[0.0; NE]; NE];
+    for i in 0..NE {
+        for j in 0..=i {
+            let mut s = a[i][j];
+            for k in 0..j {
+                s -= l[i][k] * l[j][k];
+            }
+            if i == j {
+                if s.is_nan() || s <= 0.0 {
+                    return None;
+                }
+                l[i][i] = s.sqrt();
+            } else {
+                l[i][j] = s / l[j][j];
+            }
+        }
+    }
+    // inv = L^-T L^-1, column by column.
+    let mut inv = [[0.0; NE]; NE];
+    for c in 0..NE {
+        let mut y = [0.0; NE];
+        for i in 0..NE {
+            let mut s = if i == c { 1.0 } else { 0.0 };
+            for k in 0..i {
+                s -= l[i][k] * y[k];
+            }
+            y[i] = s / l[i][i];
+        }
+        for i in (0..NE).rev() {
+            let mut s = y[i];
+            for k in i + 1..NE {
+                s -= l[k][i] * inv[k][c];
+            }
+            inv[i][c] = s / l[i][i];
+        }
+    }
+    Some(inv)
 }
 
 struct Solved {
-    active: Vec<usize>,
-    delta: Vec<f64>,
-    /// The rolling-resistance nuisance's estimate and posterior sigma (in
-    /// its prior sigmas).
-    rr_delta: f64,
-    rr_sigma: f64,
-    /// Posterior sigma of each free factor from data and prior alone, with
-    /// the rolling-resistance nuisance estimated alongside (not the fixed
-    /// factors' propagated prior): the measure of how much this flight
-    /// narrowed the prior.
-    own_sigma: Vec<f64>,
-    /// Posterior covariance over all NP factors.
-    cov: DMatrix<f64>,
+    /// Free parameters.
+    free: [bool; NP],
+    /// Offsets from the a priori values of every parameter (the fixed ones'
+    /// included) and, at [`RR`], the rolling-resistance nuisance's estimate
+    /// in its prior sigmas.
+    x: [f64; NE],
+    /// The data-and-prior inverse over the free parameters and the
+    /// nuisance (identity elsewhere); its diagonal is each free factor's
+    /// posterior variance from data and prior alone, with the nuisance
+    /// estimated alongside (not the fixed factors' propagated prior): the
+    /// measure of how much this flight narrowed the prior.
+    own: [[f64; NE]; NE],
+    /// Posterior covariance over all NP parameters.
+    cov: [[f64; NP]; NP],
 }
 
-/// Index of the rolling-resistance nuisance in the extended normal matrix.
-const RR: usize = NP;
+impl Solved {
+    fn own_sigma(&self, j: usize) -> f64 {
+        self.own[j][j].max(0.0).sqrt()
+    }
+    fn n_free(&self) -> usize {
+        self.free.iter().filter(|f| **f).count()
+    }
+}
 
-/// Data-only normal matrix over all factors and the rolling-resistance
-/// nuisance (index [`RR`], its column `rr_sens`: per sigma of the file's
-/// rolling resistance), and the right-hand side.
-fn normal(rows: &[Row], r0s: &[f64], w: &[f64; NG]) -> (DMatrix<f64>, DVector<f64>) {
-    let mut nm = DMatrix::<f64>::zeros(NP + 1, NP + 1);
-    let mut b = DVector::<f64>::zeros(NP + 1);
-    for (row, r0) in rows.iter().zip(r0s) {
-        let wg = w[row.group];
-        let col = |i: usize| if i == RR { row.rr_sens } else { row.a[i] };
-        for i in 0..=NP {
-            let ai = col(i);
-            if ai == 0.0 {
-                continue;
+/// Data-only normal matrix over the parameters and the nuisance, and the
+/// right-hand side at offsets `d` (the fixed parameters' values).
+fn normal(st: &Stats, w: &[f64; NG], d: &[f64; NE]) -> ([[f64; NE]; NE], [f64; NE]) {
+    let mut nm = [[0.0; NE]; NE];
+    let mut b = [0.0; NE];
+    for (g, gs) in st.groups.iter().enumerate() {
+        if gs.n == 0.0 {
+            continue;
+        }
+        let wg = w[g];
+        for i in 0..NE {
+            // b_i = -sum w a_i (r0 + a . d)
+            let mut ad = 0.0;
+            for j in 0..NE {
+                nm[i][j] += wg * gs.saa[i][j];
+                ad += gs.saa[i][j] * d[j];
             }
-            b[i] -= wg * ai * r0;
-            for j in 0..=NP {
-                nm[(i, j)] += wg * ai * col(j);
-            }
+            b[i] -= wg * (gs.sa0[i] + ad);
         }
     }
     (nm, b)
 }
 
-/// Condition number of the column-scaled matrix over `idx`.
-fn condition(nm: &DMatrix<f64>, idx: &[usize]) -> f64 {
-    let n = idx.len();
-    if n == 0 {
+/// MAP solve over the free parameters with Gaussian priors `prior` (one
+/// sigma each, about the a priori value), the fixed ones at offsets `d`.
+/// The free roll's reference, the file's rolling resistance, is uncertain:
+/// its error is a nuisance parameter (prior one sigma) estimated with the
+/// factors, so a free-roll residual the rolling resistance explains as well
+/// as the drag is not all taken for drag. The fixed factors' prior variance
+/// is propagated into the free ones through the cross terms.
+fn solve(st: &Stats, w: &[f64; NG], d: &[f64; NE], free: &[bool; NP], prior: &[f64; NP]) -> Solved {
+    let (nm, b) = normal(st, w, d);
+    let mut out = Solved {
+        free: *free,
+        x: *d,
+        own: [[0.0; NE]; NE],
+        cov: [[0.0; NP]; NP],
+    };
+    out.own[RR][RR] = 1.0;
+    for x in (0..NP).filter(|&x| !free[x]) {
+        out.cov[x][x] = prior[x] * prior[x];
+    }
+    if out.n_free() == 0 {
+        return out;
+    }
+    // The free parameters and the nuisance; identity elsewhere, so the
+    // inverse's free block is the free block's inverse.
+    let ext = |i: usize| i == RR || free[i];
+    let pe = |i: usize| if i == RR { 1.0 } else { prior[i] };
+    let mut a = [[0.0; NE]; NE];
+    for i in 0..NE {
+        if !ext(i) {
+            a[i][i] = 1.0;
+            continue;
+        }
+        for j in (0..NE).filter(|&j| ext(j)) {
+            a[i][j] = nm[i][j];
+        }
+        a[i][i] += 1.0 / (pe(i) * pe(i));
+    }
+    // The prior makes A positive definite; Cholesky cannot fail unless a
+    // prior sigma is zero or not finite (checked by the caller).
+    let inv = spd_inverse(&a).unwrap_or([[0.0; NE]; NE]);
+    for i in (0..NE).filter(|&i| ext(i)) {
+        out.x[i] = (0..NE).filter(|&j| ext(j)).map(|j| inv[i][j] * b[j]).sum();
+    }
+    // G = A^-1 N_fx: d delta_f / d theta_x = -G.
+    let fixed = |x: usize| x < NP && !free[x];
+    let mut g = [[0.0; NP]; NE];
+    for p in (0..NE).filter(|&p| ext(p)) {
+        for x in (0..NP).filter(|&x| fixed(x)) {
+            g[p][x] = (0..NE).filter(|&r| ext(r)).map(|r| inv[p][r] * nm[r][x]).sum();
+        }
+    }
+    for p in (0..NP).filter(|&p| free[p]) {
+        for q in (0..NP).filter(|&q| free[q]) {
+            let prop: f64 = (0..NP)
+                .filter(|&x| fixed(x))
+                .map(|x| g[p][x] * prior[x] * prior[x] * g[q][x])
+                .sum();
+            out.cov[p][q] = inv[p][q] + prop;
+        }
+        for x in (0..NP).filter(|&x| fixed(x)) {
+            let c = -g[p][x] * prior[x] * prior[x];
+            out.cov[p][x] = c;
+            out.cov[x][p] = c;
+        }
+    }
+    out.own = inv;
+    out
+}
+
+/// Condition number of the column-scaled data-only normal matrix over the
+/// parameters in `idx` (identity elsewhere: the scaled matrix's eigenvalues
+/// straddle 1, so that changes neither extreme).
+fn condition(nm: &[[f64; NE]; NE], idx: &[bool; NP]) -> f64 {
+    if !idx.iter().any(|i| *i) {
         return f64::NAN;
     }
-    let s = DMatrix::<f64>::from_fn(n, n, |p, q| {
-        let (i, j) = (idx[p], idx[q]);
-        nm[(i, j)] / (nm[(i, i)] * nm[(j, j)]).sqrt()
+    let s = nalgebra::SMatrix::<f64, NP, NP>::from_fn(|i, j| {
+        if idx[i] && idx[j] {
+            nm[i][j] / (nm[i][i] * nm[j][j]).sqrt()
+        } else if i == j {
+            1.0
+        } else {
+            0.0
+        }
     });
     let e = s.symmetric_eigen().eigenvalues;
     let lmin = e.iter().fold(f64::INFINITY, |m, l| m.min(*l));
@@ -275,150 +703,71 @@ fn condition(nm: &DMatrix<f64>, idx: &[usize]) -> f64 {
     }
 }
 
-/// MAP solve over the free factors with Gaussian priors `prior` (one sigma
-/// each, about the a priori value); fixed offsets are already in `r0s`.
-/// The free roll's reference, the file's rolling resistance, is uncertain:
-/// its error is a nuisance parameter (prior one sigma) estimated with the
-/// factors, so a free-roll residual the rolling resistance explains as well
-/// as the drag is not all taken for drag. The fixed factors' prior variance
-/// is propagated into the free ones through the cross terms.
-fn solve(rows: &[Row], r0s: &[f64], w: &[f64; NG], active: &[usize], prior: &[f64; NP]) -> Solved {
-    let (nm, b) = normal(rows, r0s, w);
-    let n = active.len();
-    let fixed: Vec<usize> = (0..NP).filter(|j| !active.contains(j)).collect();
-    let mut cov = DMatrix::<f64>::zeros(NP, NP);
-    for &x in &fixed {
-        cov[(x, x)] = prior[x] * prior[x];
-    }
-    if n == 0 {
-        return Solved {
-            active: vec![],
-            delta: vec![],
-            rr_delta: 0.0,
-            rr_sigma: 1.0,
-            own_sigma: vec![],
-            cov,
+/// Why the data do not determine parameter `j` given the others free
+/// (`free` contains `j`): too little information of its own, or a column
+/// nearly parallel to another one's.
+fn not_identified(
+    nm: &[[f64; NE]; NE],
+    free: &[bool; NP],
+    j: usize,
+    prior_sigma: f64,
+    ratio: f64,
+) -> FactorReason {
+    let own_sigma = 1.0 / nm[j][j].sqrt();
+    if !own_sigma.is_finite() || own_sigma > prior_sigma {
+        return FactorReason::TooLittleInformation {
+            ratio,
+            prior_sigma,
+            own_sigma,
         };
     }
-    // The free factors and the nuisance (prior one sigma: its unit).
-    let ext: Vec<usize> = active.iter().copied().chain([RR]).collect();
-    let pe = |i: usize| if i == RR { 1.0 } else { prior[i] };
-    let ne = ext.len();
-    let a = DMatrix::<f64>::from_fn(ne, ne, |p, q| {
-        nm[(ext[p], ext[q])]
-            + if p == q {
-                1.0 / (pe(ext[p]) * pe(ext[p]))
-            } else {
-                0.0
-            }
-    });
-    // The prior makes A positive definite; Cholesky cannot fail unless a
-    // prior sigma is zero or not finite (checked by the caller).
-    let inv = a
-        .cholesky()
-        .map(|c| c.inverse())
-        .unwrap_or_else(|| DMatrix::zeros(ne, ne));
-    let bf = DVector::<f64>::from_fn(ne, |p, _| b[ext[p]]);
-    let delta = &inv * bf;
-    // G = A^-1 N_fx: d delta_f / d theta_x = -G.
-    let nfx = DMatrix::<f64>::from_fn(ne, fixed.len(), |p, q| nm[(ext[p], fixed[q])]);
-    let g = &inv * nfx;
-    let px = DMatrix::<f64>::from_diagonal(&DVector::from_iterator(
-        fixed.len(),
-        fixed.iter().map(|&x| prior[x] * prior[x]),
-    ));
-    let cff = &inv + &g * &px * g.transpose();
-    let cfx = -(&g * &px);
-    for p in 0..n {
-        for q in 0..n {
-            cov[(active[p], active[q])] = cff[(p, q)];
-        }
-        for (q, &x) in fixed.iter().enumerate() {
-            cov[(active[p], x)] = cfx[(p, q)];
-            cov[(x, active[p])] = cfx[(p, q)];
-        }
-    }
-    Solved {
-        active: active.to_vec(),
-        delta: delta.iter().take(n).copied().collect(),
-        rr_delta: delta[n],
-        rr_sigma: inv[(n, n)].max(0.0).sqrt(),
-        own_sigma: (0..n).map(|p| inv[(p, p)].max(0.0).sqrt()).collect(),
-        cov,
-    }
-}
-
-/// Why the data do not determine factor `j` given the others in `active`
-/// (which contains `j`): too little information of its own, or a column
-/// nearly parallel to another one's.
-fn not_identified_reason(nm: &DMatrix<f64>, active: &[usize], j: usize, prior: f64, ratio: f64) -> String {
-    let own = 1.0 / nm[(j, j)].sqrt();
-    let head = format!(
-        "not identified by this flight: prior kept (posterior sigma {:.2} of the prior {:.3e})",
-        ratio, prior
-    );
-    if !own.is_finite() || own > prior {
-        return format!("{head}: the data alone determine it to {own:.3e} only, no better than the prior");
-    }
-    let partner = active
-        .iter()
-        .filter(|&&i| i != j)
-        .map(|&i| (i, nm[(i, j)] / (nm[(i, i)] * nm[(j, j)]).sqrt()))
+    let partner = (0..NP)
+        .filter(|&i| free[i] && i != j)
+        .map(|i| (i, nm[i][j] / (nm[i][i] * nm[j][j]).sqrt()))
         .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
     match partner {
-        Some((i, r)) => format!(
-            "{head}: cannot be told from {} (column correlation {r:.3}; condition number {:.0} of the factors still free)",
-            param_name(i),
-            condition(nm, active)
-        ),
-        None => format!("{head}: the data alone determine it to {own:.3e}"),
+        Some((partner, correlation)) => FactorReason::CannotBeToldFrom {
+            ratio,
+            prior_sigma,
+            partner,
+            correlation,
+            condition_number: condition(nm, free),
+        },
+        None => FactorReason::NotNarrowed {
+            ratio,
+            prior_sigma,
+            own_sigma,
+        },
     }
 }
 
-/// Per-group RMS residual and correlation inflation at the given factors.
-fn group_stats(rows: &[Row], r0s: &[f64], s: &Solved) -> ([f64; NG], [f64; NG]) {
-    let res: Vec<f64> = rows
-        .iter()
-        .zip(r0s)
-        .map(|(row, r0)| {
-            r0 + row.rr_sens * s.rr_delta
-                + s.active
-                    .iter()
-                    .zip(&s.delta)
-                    .map(|(&i, d)| row.a[i] * d)
-                    .sum::<f64>()
-        })
-        .collect();
-    let mut rms = [f64::NAN; NG];
-    let mut infl = [1.0; NG];
-    for g in 0..NG {
-        let idx: Vec<usize> = (0..rows.len()).filter(|&i| rows[i].group == g).collect();
-        if idx.is_empty() {
-            continue;
-        }
-        let ss: f64 = idx.iter().map(|&i| res[i] * res[i]).sum();
-        rms[g] = (ss / idx.len() as f64).sqrt();
-        let (mut num, mut den, mut runs) = (0.0, 0.0, 1usize);
-        for w in idx.windows(2) {
-            let (i, j) = (w[0], w[1]);
-            if rows[j].frame == rows[i].frame + 1 {
-                num += res[i] * res[j];
-                den += 0.5 * (res[i] * res[i] + res[j] * res[j]);
-            } else {
-                runs += 1;
-            }
-        }
-        let rho = if den > 0.0 {
-            (num / den).clamp(0.0, 0.99)
-        } else {
-            0.0
-        };
-        // At most the frames per contiguous run: a correlation time longer
-        // than the run (a slow model error) still leaves each run one
-        // sample of its mean, which the AR(1) formula would count as less.
-        infl[g] = ((1.0 + rho) / (1.0 - rho)).min((idx.len() as f64 / runs as f64).max(1.0));
+/// A factor carrying less than this share of the combination's prior
+/// variance is not kept free for the combination's sake (as the
+/// attribution's 5 %).
+const COMBINATION_MIN_SHARE: f64 = 0.05;
+
+/// The combination `c . delta` over the free parameters: its posterior
+/// sigma (data and prior alone) over its prior sigma, and each free
+/// parameter's share of its prior variance `c_j^2 sigma_j^2 / sum`.
+fn combination_shares(c: &[f64; NP], s: &Solved, prior: &[f64; NP]) -> (f64, [f64; NP]) {
+    let mut share = [0.0; NP];
+    for j in (0..NP).filter(|&j| s.free[j]) {
+        share[j] = (c[j] * prior[j]).powi(2);
     }
-    (rms, infl)
+    let v0: f64 = share.iter().sum();
+    if v0 <= 0.0 {
+        return (f64::INFINITY, share);
+    }
+    for x in share.iter_mut() {
+        *x /= v0;
+    }
+    let mut v = 0.0;
+    for i in (0..NP).filter(|&i| s.free[i]) {
+        for j in (0..NP).filter(|&j| s.free[j]) {
+            v += c[i] * s.own[i][j] * c[j];
+        }
+    }
+    ((v.max(0.0) / v0).sqrt(), share)
 }
 
 /// Passes of the fit: the first with a priori scatter, the next ones with
@@ -429,27 +778,64 @@ const PASSES: usize = 4;
 /// Widening of the priors in the fit the residual scatter is taken about.
 const WIDE_PRIOR: f64 = 10.0;
 
-/// The prior-weighted (MAP) least squares. `prior_sigma`: one sigma per
-/// factor from the aircraft file's declared uncertainty (positive, finite).
-pub fn fit(
-    rows: &[Row],
-    segments: &[Segment],
+/// Posterior correlation above which an identified factor is only "partly
+/// identified".
+const PARTLY_CORRELATION: f64 = 0.9;
+
+/// The outcome of [`fit_stats`]: fixed size, no strings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StatsFit {
+    pub status: [FactorStatus; NP],
+    pub reason: [Option<FactorReason>; NP],
+    /// The values applied (the a priori one when the prior is kept).
+    pub value: [f64; NP],
+    /// One posterior sigma (the prior's when kept or at a bound).
+    pub sigma: [f64; NP],
+    /// Full posterior covariance, fixed parameters with their prior
+    /// variance and its effect on the free ones.
+    pub covariance: [[f64; NP]; NP],
+    /// Condition number of the column-scaled data-only normal matrix of the
+    /// factors finally free (NaN without rows).
+    pub condition_number: f64,
+    pub group_rms: [f64; NG],
+    /// The last pass's group weights.
+    pub weights: [f64; NG],
+    /// The rolling-resistance nuisance (value, sigma, in prior sigmas;
+    /// None without free-roll rows).
+    pub rolling_resistance: Option<(f64, f64)>,
+    /// With a combination: its posterior sigma over its prior sigma, every
+    /// factor with a term free (the last pass); NaN otherwise.
+    pub combination_ratio: f64,
+}
+
+/// The prior-weighted (MAP) least squares from sufficient statistics.
+/// `prior_sigma`: one sigma per parameter (positive, finite).
+/// `combination`: a direction in parameter space (the free roll's mean
+/// column) whose factors stay free, each taking its prior-weighted part,
+/// when the data narrow that combination to at most
+/// [`CalibrationLimits::max_posterior_prior_ratio`] of its prior, even if
+/// none of them is narrowed on its own (the real-time ground fit; the
+/// offline fit passes None: the rule factor by factor).
+pub fn fit_stats(
+    st: &Stats,
     weight_n: f64,
     chord_m: f64,
     limits: &CalibrationLimits,
     prior_sigma: &[f64; NP],
-) -> Fit {
-    let mut state: Vec<State> = (0..NP).map(|_| State::Free).collect();
-    for (j, st) in state.iter_mut().enumerate() {
-        if rows.iter().all(|r| r.a[j].abs() < 1e-9 * weight_n) {
-            *st = State::Prior(if rows.is_empty() {
-                "no calibration segment (airborne, free roll or standing) in the recording".into()
+    combination: Option<&[f64; NP]>,
+) -> StatsFit {
+    let rows = st.rows();
+    let mut state = [State::Free; NP];
+    for (j, s) in state.iter_mut().enumerate() {
+        if st.amax(j) < 1e-9 * weight_n {
+            *s = State::Prior(if rows == 0.0 {
+                FactorReason::NoSegment
             } else {
-                ZERO_TERM.into()
+                FactorReason::ZeroTerm
             });
         }
     }
-    let structural = state.clone();
+    let structural = state;
     // First pass: a priori scatter (1 % of the weight; 1 % of the weight
     // times a chord for the moment), then the residuals' own.
     let mut sg = [0.01 * weight_n; NG];
@@ -457,38 +843,60 @@ pub fn fit(
     let sg0 = sg;
     let mut infl = [1.0; NG];
     let mut last: Option<Solved> = None;
-    let mut notes = Vec::new();
     let mut rms = [f64::NAN; NG];
     let mut w = [0.0; NG];
+    let mut final_shares = None;
+    let mut combination_ratio = f64::NAN;
+    let offsets = |state: &[State; NP]| {
+        let mut d = [0.0; NE];
+        for j in 0..NP {
+            if let State::Bound(v, _) = state[j] {
+                d[j] = v - param_kind(j).identity();
+            }
+        }
+        d
+    };
+    let group_stats = |x: &[f64; NE]| {
+        let mut r = [f64::NAN; NG];
+        let mut i = [1.0; NG];
+        for g in 0..NG {
+            (r[g], i[g]) = st.groups[g].stats(x);
+        }
+        (r, i)
+    };
     for pass in 0..PASSES {
         if pass > 0 {
             // The weights have changed: start again from the structural state.
-            state = structural.clone();
+            state = structural;
         }
         w = std::array::from_fn(|g| 1.0 / (sg[g] * sg[g] * infl[g]));
         let mut pass_stats = None;
-        loop {
-            let mut r0s: Vec<f64> = rows.iter().map(|r| r.r0).collect();
-            for (j, st) in state.iter().enumerate() {
-                if let State::Bound(v, _) = st {
-                    let k = param_kind(j);
-                    for (r0, row) in r0s.iter_mut().zip(rows) {
-                        *r0 += row.a[j] * (v - k.identity());
-                    }
-                }
+        let mut first_solve = true;
+        // Each refit fixes a parameter: at most NP + 1 solves.
+        for _ in 0..=NP {
+            let d = offsets(&state);
+            let free: [bool; NP] = std::array::from_fn(|j| state[j] == State::Free);
+            let s = solve(st, &w, &d, &free, prior_sigma);
+            let shares = combination.map(|c| combination_shares(c, &s, prior_sigma));
+            if first_solve {
+                combination_ratio = shares.map_or(f64::NAN, |(r, _)| r);
+                first_solve = false;
             }
-            let active: Vec<usize> = (0..NP).filter(|&j| matches!(state[j], State::Free)).collect();
-            let s = solve(rows, &r0s, &w, &active, prior_sigma);
+            let protected = |j: usize| {
+                shares.is_some_and(|(ratio, share)| {
+                    ratio <= limits.max_posterior_prior_ratio && share[j] >= COMBINATION_MIN_SHARE
+                })
+            };
             // Prior kept: the factor whose posterior is least narrowed, one
             // at a time (keeping one changes the others' posteriors).
-            let worst = (0..s.active.len())
-                .map(|p| (p, s.own_sigma[p] / prior_sigma[s.active[p]]))
+            let worst = (0..NP)
+                .filter(|&j| free[j] && !protected(j))
+                .map(|j| (j, s.own_sigma(j) / prior_sigma[j]))
                 .max_by(|a, b| a.1.total_cmp(&b.1));
-            if let Some((p, ratio)) = worst {
+            if let Some((j, ratio)) = worst {
                 if ratio > limits.max_posterior_prior_ratio {
-                    let j = s.active[p];
-                    let (nm, _) = normal(rows, &r0s, &w);
-                    state[j] = State::Prior(not_identified_reason(&nm, &s.active, j, prior_sigma[j], ratio));
+                    let (nm, _) = normal(st, &w, &d);
+                    state[j] = State::Prior(not_identified(&nm, &free, j, prior_sigma[j], ratio));
                     continue;
                 }
             }
@@ -502,24 +910,25 @@ pub fn fit(
                 // is not counted as noise, which would lower the group's
                 // weight and keep the error unexplained.
                 let wide: [f64; NP] = std::array::from_fn(|j| WIDE_PRIOR * prior_sigma[j]);
-                let sw = solve(rows, &r0s, &w, &s.active, &wide);
-                pass_stats = Some(group_stats(rows, &r0s, &sw));
+                let sw = solve(st, &w, &d, &free, &wide);
+                pass_stats = Some(group_stats(&sw.x));
             }
-            let out = (0..s.active.len())
-                .filter_map(|p| {
-                    let k = param_kind(s.active[p]);
-                    let v = k.identity() + s.delta[p];
+            let out = (0..NP)
+                .filter(|&j| free[j])
+                .filter_map(|j| {
+                    let k = param_kind(j);
+                    let v = k.identity() + s.x[j];
                     let [lo, hi] = limits.bounds(k);
                     let excess = (lo - v).max(v - hi);
-                    (excess > 0.0).then_some((p, v.clamp(lo, hi), v, excess / (hi - lo)))
+                    (excess > 0.0).then_some((j, v.clamp(lo, hi), v, excess / (hi - lo)))
                 })
                 .max_by(|a, b| a.3.total_cmp(&b.3));
-            if let Some((p, b, v, _)) = out {
-                state[s.active[p]] =
-                    State::Bound(b, format!("fitted {v:.4} outside the bounds: fixed at {b}"));
+            if let Some((j, b, v, _)) = out {
+                state[j] = State::Bound(b, FactorReason::AtBound { fitted: v, bound: b });
                 continue;
             }
-            rms = group_stats(rows, &r0s, &s).0;
+            rms = group_stats(&s.x).0;
+            final_shares = shares;
             let (r, i) = pass_stats.unwrap_or((rms, infl));
             if pass + 1 < PASSES {
                 for g in 0..NG {
@@ -536,46 +945,103 @@ pub fn fit(
             break;
         }
     }
+    let mut covariance = [[0.0; NP]; NP];
+    match &last {
+        Some(s) => covariance = s.cov,
+        None => {
+            for (j, row) in covariance.iter_mut().enumerate() {
+                row[j] = prior_sigma[j] * prior_sigma[j];
+            }
+        }
+    }
+    let mut out = StatsFit {
+        status: [FactorStatus::PriorKept; NP],
+        reason: [None; NP],
+        value: std::array::from_fn(|j| param_kind(j).identity()),
+        sigma: *prior_sigma,
+        covariance,
+        condition_number: f64::NAN,
+        group_rms: rms,
+        weights: w,
+        rolling_resistance: last
+            .as_ref()
+            .filter(|_| st.amax(RR) > 0.0)
+            .map(|s| (s.x[RR], s.own_sigma(RR))),
+        combination_ratio,
+    };
+    for j in 0..NP {
+        let fitted = last.as_ref().filter(|s| s.free[j]).map(|s| s.x[j]);
+        match (state[j], fitted) {
+            (State::Free, Some(dv)) => {
+                let s = last.as_ref().expect("fitted");
+                out.value[j] = param_kind(j).identity() + dv;
+                out.sigma[j] = covariance[j][j].max(0.0).sqrt();
+                out.status[j] = FactorStatus::Identified;
+                let ratio = s.own_sigma(j) / prior_sigma[j];
+                if combination.is_some() && ratio > limits.max_posterior_prior_ratio {
+                    // Free only as part of the combination.
+                    let share = final_shares.map_or(0.0, |(_, sh)| sh[j]);
+                    out.reason[j] = Some(FactorReason::InCombination { ratio, share });
+                    continue;
+                }
+                // A strong posterior correlation: only a combination is
+                // determined (the covariance carries it into mu).
+                let partner = (0..NP)
+                    .filter(|&i| i != j && covariance[i][i] > 0.0 && covariance[j][j] > 0.0)
+                    .map(|i| (i, covariance[i][j] / (covariance[i][i] * covariance[j][j]).sqrt()))
+                    .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
+                if let Some((partner, correlation)) = partner.filter(|p| p.1.abs() > PARTLY_CORRELATION) {
+                    out.reason[j] = Some(FactorReason::PartlyIdentified { partner, correlation });
+                }
+            }
+            (State::Bound(v, why), _) => {
+                out.value[j] = v;
+                out.status[j] = FactorStatus::AtBound;
+                out.reason[j] = Some(why);
+            }
+            (State::Prior(why), _) => out.reason[j] = Some(why),
+            (State::Free, None) => out.reason[j] = Some(FactorReason::NoSolution),
+        }
+    }
+    if rows > 0.0 {
+        let free: [bool; NP] = std::array::from_fn(|j| last.as_ref().is_some_and(|s| s.free[j]));
+        out.condition_number = condition(&normal(st, &w, &[0.0; NE]).0, &free);
+    }
+    out
+}
+
+/// The prior-weighted (MAP) least squares on rows: their sufficient
+/// statistics ([`Stats`]) solved by [`fit_stats`], and the report (reasons
+/// worded, the segments each factor's information came from). `prior_sigma`:
+/// one sigma per factor from the aircraft file's declared uncertainty
+/// (positive, finite).
+pub fn fit(
+    rows: &[Row],
+    segments: &[Segment],
+    weight_n: f64,
+    chord_m: f64,
+    limits: &CalibrationLimits,
+    prior_sigma: &[f64; NP],
+) -> Fit {
+    let mut st = Stats::default();
+    for r in rows {
+        st.add(r.group, r.kind, r.frame as u64, r.r0, &r.a, r.rr_sens);
+    }
+    let sf = fit_stats(&st, weight_n, chord_m, limits, prior_sigma, None);
+    let mut notes = Vec::new();
     if rows.is_empty() {
         notes.push("no segment where the tyre forces are known: nothing calibrated".into());
     }
-    let rolling_resistance = last
-        .as_ref()
-        .filter(|_| rows.iter().any(|r| r.rr_sens != 0.0))
-        .map(|s| (s.rr_delta, s.rr_sigma));
-    let kinds = [
-        SegmentKind::Airborne,
-        SegmentKind::FreeRoll,
-        SegmentKind::Standing,
-    ];
     let mut set = FactorSet::default();
     let mut factors = Vec::new();
-    let mut covariance = [[0.0; NP]; NP];
-    if let Some(s) = &last {
-        for (i, row) in covariance.iter_mut().enumerate() {
-            for (j, c) in row.iter_mut().enumerate() {
-                *c = s.cov[(i, j)];
-            }
-        }
-    } else {
-        for (j, row) in covariance.iter_mut().enumerate() {
-            row[j] = prior_sigma[j] * prior_sigma[j];
-        }
-    }
     for j in 0..NP {
-        let k = &param_kind(j);
+        let k = param_kind(j);
         // Information share per segment kind, for the attribution.
-        let info: Vec<f64> = kinds
-            .iter()
-            .map(|kind| {
-                rows.iter()
-                    .filter(|r| r.kind == *kind)
-                    .map(|r| w[r.group] * r.a[j] * r.a[j])
-                    .sum()
-            })
+        let info: Vec<f64> = (0..KINDS.len())
+            .map(|ki| (0..NG).map(|g| sf.weights[g] * st.kind_aa[ki][g][j]).sum())
             .collect();
         let total: f64 = info.iter().sum();
-        let segs: Vec<SegmentKind> = kinds
+        let segs: Vec<SegmentKind> = KINDS
             .iter()
             .zip(&info)
             .filter(|(_, i)| total > 0.0 && **i > 0.05 * total)
@@ -586,53 +1052,25 @@ pub fn fit(
             .filter(|s| segs.contains(&s.kind))
             .map(Segment::frames)
             .sum();
-        let fitted = last.as_ref().and_then(|s| {
-            s.active
-                .iter()
-                .position(|&a| a == j)
-                .map(|p| (k.identity() + s.delta[p], s.cov[(j, j)].max(0.0).sqrt()))
-        });
         let mut r = FactorResult {
-            kind: *k,
+            kind: k,
             name: param_name(j),
-            value: k.identity(),
-            sigma: Some(prior_sigma[j]),
+            value: sf.value[j],
+            sigma: Some(sf.sigma[j]),
             a_priori: k.identity(),
             prior_sigma: prior_sigma[j],
-            bounds: limits.bounds(*k),
-            status: FactorStatus::PriorKept,
-            reason: None,
+            bounds: limits.bounds(k),
+            status: sf.status[j],
+            reason: sf.reason[j].map(|r| r.describe()),
             segments: segs,
             frames,
         };
-        match (&state[j], fitted) {
-            (State::Free, Some((v, s))) => {
-                r.value = v;
-                r.sigma = Some(s);
-                r.status = FactorStatus::Identified;
-                // A strong posterior correlation: only a combination is
-                // determined (the covariance carries it into mu).
-                let partner = (0..NP)
-                    .filter(|&i| i != j && covariance[i][i] > 0.0 && covariance[j][j] > 0.0)
-                    .map(|i| (i, covariance[i][j] / (covariance[i][i] * covariance[j][j]).sqrt()))
-                    .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
-                if let Some((i, c)) = partner.filter(|p| p.1.abs() > 0.9) {
-                    r.reason = Some(format!(
-                        "partly identified: posterior correlation {c:.2} with {}, only their combination is determined",
-                        param_name(i)
-                    ));
-                }
-            }
-            (State::Bound(v, why), _) => {
-                r.value = *v;
-                r.status = FactorStatus::AtBound;
-                r.reason = Some(why.clone());
-            }
-            (State::Prior(why), _) => r.keep_prior(why.clone()),
-            (State::Free, None) => r.keep_prior("no solution".into()),
+        if r.status == FactorStatus::PriorKept {
+            let why = r.reason.take().unwrap_or_default();
+            r.keep_prior(why);
         }
         if j < NF {
-            set.set(*k, r.value);
+            set.set(k, r.value);
         }
         factors.push(r);
     }
@@ -642,21 +1080,14 @@ pub fn fit(
     for (p, k) in AIRBORNE_KINDS.iter().enumerate() {
         airborne_set.set(*k, factors[NF + p].value);
     }
-    let identified: Vec<usize> = last.as_ref().map_or(vec![], |s| s.active.clone());
-    let condition_number = if rows.is_empty() {
-        f64::NAN
-    } else {
-        let r0s: Vec<f64> = rows.iter().map(|r| r.r0).collect();
-        condition(&normal(rows, &r0s, &w).0, &identified)
-    };
     Fit {
         factors,
         set,
         airborne_set,
-        covariance,
-        condition_number,
-        group_rms: rms,
-        rolling_resistance,
+        covariance: sf.covariance,
+        condition_number: sf.condition_number,
+        group_rms: sf.group_rms,
+        rolling_resistance: sf.rolling_resistance,
         notes,
     }
 }
@@ -778,5 +1209,75 @@ mod tests {
         let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default(), &wide);
         assert_eq!(f.factors[1].status, FactorStatus::AtBound);
         assert_eq!(f.factors[1].value, 2.0);
+    }
+
+    /// The sufficient statistics give the rows' own residual RMS and lag-1
+    /// inflation (with its cap at the frames per run) at any offsets, and
+    /// merging two blocks of rows equals accumulating them in one.
+    #[test]
+    fn statistics_replay_the_rows() {
+        let mut rows = Vec::new();
+        for k in 0..120usize {
+            // Two runs (a gap at 60), a slow and a fast disturbance.
+            let frame = if k < 60 { k } else { k + 5 };
+            let mut a = [0.0; NP];
+            a[1] = 800.0 * (1.0 + (k as f64 * 0.05).cos());
+            a[5] = -6400.0;
+            a[NF] = 300.0 * (k as f64 * 0.11).sin();
+            let r0 = 200.0 * (k as f64 * 0.07).sin() + 40.0 * (k as f64 * 2.39996).sin();
+            rows.push((frame, r0, a, 90.0 + k as f64));
+        }
+        let mut all = Stats::default();
+        let (mut first, mut second) = (Stats::default(), Stats::default());
+        for (i, (f, r0, a, rr)) in rows.iter().enumerate() {
+            all.add(3, SegmentKind::FreeRoll, *f as u64, *r0, a, *rr);
+            let half = if i < 60 { &mut first } else { &mut second };
+            half.add(3, SegmentKind::FreeRoll, *f as u64, *r0, a, *rr);
+        }
+        first.merge(&second);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (1.0 + a.abs().max(b.abs()));
+        for x in [[0.0; NE], std::array::from_fn(|j| 0.01 * (j as f64 - 4.0))] {
+            // Direct: residuals, RMS, lag-1 correlation over consecutive frames.
+            let res: Vec<f64> = rows
+                .iter()
+                .map(|(_, r0, a, rr)| r0 + (0..NP).map(|j| a[j] * x[j]).sum::<f64>() + rr * x[RR])
+                .collect();
+            let rms = (res.iter().map(|r| r * r).sum::<f64>() / res.len() as f64).sqrt();
+            let (mut num, mut den) = (0.0, 0.0);
+            for i in 1..rows.len() {
+                if rows[i].0 == rows[i - 1].0 + 1 {
+                    num += res[i] * res[i - 1];
+                    den += 0.5 * (res[i] * res[i] + res[i - 1] * res[i - 1]);
+                }
+            }
+            let rho = (num / den).clamp(0.0, 0.99);
+            let infl = ((1.0 + rho) / (1.0 - rho)).min(60.0);
+            for st in [&all, &first] {
+                let (r, i) = st.groups[3].stats(&x);
+                assert!(close(r, rms), "{r} vs {rms}");
+                assert!(close(i, infl), "{i} vs {infl}");
+            }
+        }
+        assert_eq!(all.groups[3].runs, 2);
+        assert_eq!(first.groups[3].runs, 2);
+    }
+
+    #[test]
+    fn fixed_size_inverse_is_the_inverse() {
+        let mut a = [[0.0; NE]; NE];
+        for i in 0..NE {
+            for j in 0..NE {
+                a[i][j] = 1.0 / (1.0 + i as f64 + j as f64) + if i == j { 1.0 } else { 0.0 };
+            }
+        }
+        let inv = spd_inverse(&a).unwrap();
+        for i in 0..NE {
+            for j in 0..NE {
+                let p: f64 = (0..NE).map(|k| a[i][k] * inv[k][j]).sum();
+                assert!((p - if i == j { 1.0 } else { 0.0 }).abs() < 1e-12);
+            }
+        }
+        a[2][2] = -1.0;
+        assert!(spd_inverse(&a).is_none());
     }
 }

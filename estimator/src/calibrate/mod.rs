@@ -258,15 +258,7 @@ pub fn calibrate(
                                 a[j] = (air_quantities(&runs[j][f])[c] - q) / k.step();
                             }
                             if !cal.airborne_to_ground {
-                                // The approach configuration's own lift,
-                                // drag and trim; the spoiler increment is
-                                // the ground configuration's.
-                                for k in lsq::AIRBORNE_KINDS {
-                                    let g = index(k);
-                                    let p = lsq::airborne_index(k).expect("an airborne kind");
-                                    (a[p], a[g]) = (a[g], 0.0);
-                                }
-                                a[index(FactorKind::GroundDragScale)] = 0.0;
+                                lsq::to_airborne_columns(&mut a);
                             }
                             rows.push(lsq::Row {
                                 group: c,
@@ -461,7 +453,7 @@ pub fn calibrate(
 /// uncertainty (the spoiler drag increment as uncertain as the drag; both
 /// thrust directions as the recorded thrust), floored at 1e-9 so a file
 /// that declares an exact value fixes the factor instead of dividing by zero.
-fn prior_sigmas(ac: &Aircraft, cal: &CalibrationConfig) -> [f64; lsq::NP] {
+pub(crate) fn prior_sigmas(ac: &Aircraft, cal: &CalibrationConfig) -> [f64; lsq::NP] {
     let u = &ac.uncertainty;
     std::array::from_fn(|j| {
         let k = lsq::param_kind(j);

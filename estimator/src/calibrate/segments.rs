@@ -26,7 +26,7 @@
 
 use crate::estimator::EstimatorConfig;
 use crate::sample::{status, Estimate, FdrSample};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 pub const MIN_AIRBORNE_TAS_MPS: f64 = 20.0;
 pub const BRAKE_OFF_FRACTION: f64 = 0.05;
@@ -79,7 +79,16 @@ const UNUSABLE: u32 = status::WARMING_UP
     | status::TIME_DISCONTINUITY
     | status::NO_EXTERNAL_AERO;
 
-fn braking(s: &FdrSample, max_bp: f64) -> bool {
+// The per-frame rules, one function each, shared by [`find_segments`] and
+// the causal detector of the real-time calibrator ([`super::online`]).
+
+/// The frame's estimate is usable for calibration.
+pub(crate) fn usable(e: &Estimate) -> bool {
+    e.status & UNUSABLE == 0
+}
+
+/// Brake pressure, antiskid or wheel slip say the brakes are on.
+pub(crate) fn braking(s: &FdrSample, max_bp: f64) -> bool {
     let bp = s
         .brake_pressure_pa
         .is_some_and(|b| b[0].max(b[1]) > BRAKE_OFF_FRACTION * max_bp);
@@ -90,6 +99,77 @@ fn braking(s: &FdrSample, max_bp: f64) -> bool {
                 .any(|v| (s.ground_speed_mps - v) / s.ground_speed_mps > FREE_ROLL_MAX_SLIP)
     });
     bp || skid || slip
+}
+
+/// The frame records any brake evidence (pressure, antiskid, wheel speeds).
+pub(crate) fn brake_evidence(s: &FdrSample) -> bool {
+    s.brake_pressure_pa.is_some() || s.antiskid_active.is_some() || s.main_wheel_speed_mps.is_some()
+}
+
+/// On the ground with the estimator's quasi-static load above its gates.
+pub(crate) fn loaded(s: &FdrSample, e: &Estimate) -> bool {
+    s.on_ground != Some(false) && e.status & (status::LOW_TOTAL_LOAD | status::AIRBORNE) == 0
+}
+
+/// An airborne calibration frame: the tyre wrench is zero.
+pub(crate) fn airborne_frame(s: &FdrSample, e: &Estimate) -> bool {
+    usable(e) && s.on_ground == Some(false) && s.true_airspeed_mps > MIN_AIRBORNE_TAS_MPS
+}
+
+/// A free-roll frame before the deceleration rule: loaded, rolling, no
+/// recorded brake evidence of braking.
+pub(crate) fn free_roll_frame(s: &FdrSample, e: &Estimate, max_bp: f64) -> bool {
+    usable(e) && loaded(s, e) && s.ground_speed_mps > FREE_ROLL_MIN_SPEED_MPS && !braking(s, max_bp)
+}
+
+/// A standing frame: on the ground, at rest.
+fn standing_frame(s: &FdrSample) -> bool {
+    !matches!(s.on_ground, Some(false))
+        && s.ground_speed_mps < STANDING_MAX_SPEED_MPS
+        && s.specific_force_body_mps2.is_finite()
+}
+
+/// Without brake evidence in the recording: a free roll ends at the
+/// deceleration of the first brake application (the a priori longitudinal
+/// mu above the rolling resistance `rr` by [`DECEL_BRAKE_MARGIN`]), until
+/// the load goes (a lift-off). Fed frame by frame, in order.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub(crate) struct DecelRule {
+    braked: bool,
+}
+
+impl DecelRule {
+    /// True when the frame is braking by this rule.
+    pub(crate) fn step(&mut self, loaded: bool, e: &Estimate, rr: f64) -> bool {
+        if !loaded {
+            self.braked = false;
+        }
+        if e.valid && e.mu_longitudinal > rr + DECEL_BRAKE_MARGIN {
+            self.braked = true;
+        }
+        self.braked
+    }
+}
+
+/// The margins of a segment, in frames.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub(crate) struct Margins {
+    /// Dropped at both ends: half a filter window plus a frame.
+    pub end: usize,
+    /// Dropped after a free roll's start ([`FREE_ROLL_SETTLE_S`]).
+    pub settle: usize,
+    /// The shortest run kept ([`MIN_SEGMENT_S`], at least half a window).
+    pub min_frames: usize,
+}
+
+impl Margins {
+    pub(crate) fn new(window: usize, dt: f64) -> Self {
+        Self {
+            end: window / 2 + 1,
+            settle: (FREE_ROLL_SETTLE_S / dt).ceil() as usize,
+            min_frames: ((MIN_SEGMENT_S / dt).ceil() as usize).max(window / 2 + 1),
+        }
+    }
 }
 
 fn runs(mask: &[bool]) -> Vec<(usize, usize)> {
@@ -118,66 +198,30 @@ pub fn find_segments(
     rr: f64,
 ) -> Vec<Segment> {
     let n = samples.len().min(prior.len());
-    let window = config.window_samples().unwrap_or(9);
-    let dt = config.sample_interval_s;
-    let min_frames = ((MIN_SEGMENT_S / dt).ceil() as usize).max(window / 2 + 1);
-    let usable: Vec<bool> = (0..n).map(|k| prior[k].status & UNUSABLE == 0).collect();
-    let evidence = samples.iter().any(|s| {
-        s.brake_pressure_pa.is_some() || s.antiskid_active.is_some() || s.main_wheel_speed_mps.is_some()
-    });
-    let loaded = |k: usize| {
-        samples[k].on_ground != Some(false)
-            && prior[k].status & (status::LOW_TOTAL_LOAD | status::AIRBORNE) == 0
-    };
-    let air: Vec<bool> = (0..n)
-        .map(|k| {
-            usable[k]
-                && samples[k].on_ground == Some(false)
-                && samples[k].true_airspeed_mps > MIN_AIRBORNE_TAS_MPS
-        })
-        .collect();
+    let m = Margins::new(config.window_samples().unwrap_or(9), config.sample_interval_s);
+    let evidence = samples.iter().any(brake_evidence);
+    let air: Vec<bool> = (0..n).map(|k| airborne_frame(&samples[k], &prior[k])).collect();
     let mut free: Vec<bool> = (0..n)
-        .map(|k| {
-            usable[k]
-                && loaded(k)
-                && samples[k].ground_speed_mps > FREE_ROLL_MIN_SPEED_MPS
-                && !braking(&samples[k], config.max_brake_pressure_pa)
-        })
+        .map(|k| free_roll_frame(&samples[k], &prior[k], config.max_brake_pressure_pa))
         .collect();
     if !evidence {
-        // No brake evidence recorded: a free roll ends at the deceleration
-        // of the first brake application.
-        let mut braked = false;
+        let mut rule = DecelRule::default();
         for k in 0..n {
-            if !loaded(k) {
-                braked = false;
-            }
-            if prior[k].valid && prior[k].mu_longitudinal > rr + DECEL_BRAKE_MARGIN {
-                braked = true;
-            }
-            if braked {
+            if rule.step(loaded(&samples[k], &prior[k]), &prior[k], rr) {
                 free[k] = false;
             }
         }
     }
-    let stand: Vec<bool> = (0..n)
-        .map(|k| {
-            !matches!(samples[k].on_ground, Some(false))
-                && samples[k].ground_speed_mps < STANDING_MAX_SPEED_MPS
-                && samples[k].specific_force_body_mps2.is_finite()
-        })
-        .collect();
-    let settle = (FREE_ROLL_SETTLE_S / dt).ceil() as usize;
+    let stand: Vec<bool> = samples[..n].iter().map(standing_frame).collect();
     let mut out = Vec::new();
     for (kind, mask, lead) in [
         (SegmentKind::Airborne, &air, 0),
-        (SegmentKind::FreeRoll, &free, settle),
+        (SegmentKind::FreeRoll, &free, m.settle),
         (SegmentKind::Standing, &stand, 0),
     ] {
         for (a, b) in runs(mask) {
-            let margin = window / 2 + 1;
-            let (a, b) = (a + margin + lead, b.saturating_sub(margin));
-            if b >= a && b + 1 - a >= min_frames {
+            let (a, b) = (a + m.end + lead, b.saturating_sub(m.end));
+            if b >= a && b + 1 - a >= m.min_frames {
                 out.push(Segment {
                     kind,
                     first: a,
