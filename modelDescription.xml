@@ -533,7 +533,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="approach_accel_bias_x" valueReference="119" description="Approach (airborne) configuration: x accelerometer bias, subtracted from specific_force_x; the a priori value 0 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="approach_accel_bias_x" valueReference="119" description="Approach (airborne) configuration: x accelerometer bias, subtracted from specific_force_x; the a priori value 0 until identified; shared with the ground roll (ground_roll_accel_bias_x)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 121 -->
@@ -545,7 +545,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="approach_accel_bias_z" valueReference="122" description="Approach (airborne) configuration: z accelerometer bias, subtracted from specific_force_z; the a priori value 0 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="approach_accel_bias_z" valueReference="122" description="Approach (airborne) configuration: z accelerometer bias, subtracted from specific_force_z; the a priori value 0 until identified; shared with the ground roll (ground_roll_accel_bias_z)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 124 -->
@@ -557,7 +557,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="ground_roll_drag_scale" valueReference="125" description="Ground roll: drag scale in the ground configuration (every CD term), fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="ground_roll_drag_scale" valueReference="125" description="Ground roll: drag scale in the ground configuration (every CD term), fitted on the free roll, frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 127 -->
@@ -569,7 +569,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="ground_roll_spoiler_drag_scale" valueReference="128" description="Ground roll: spoiler drag increment&apos;s own scale, additive to the drag scale, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="ground_roll_spoiler_drag_scale" valueReference="128" description="Ground roll: spoiler drag increment&apos;s own scale, additive to the drag scale, fitted on the free roll, frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 130 -->
@@ -581,7 +581,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="ground_roll_thrust_scale" valueReference="131" description="Ground roll: forward (idle) thrust scale, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="ground_roll_thrust_scale" valueReference="131" description="Ground roll: forward (idle) thrust scale, fitted on the free roll (the approach&apos;s own is approach_thrust_scale), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 133 -->
@@ -593,7 +593,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="ground_roll_reverse_thrust_scale" valueReference="134" description="Ground roll: reverse thrust scale, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="ground_roll_reverse_thrust_scale" valueReference="134" description="Ground roll: reverse thrust scale, fitted on the free roll, frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 136 -->
@@ -605,7 +605,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="ground_roll_accel_bias_x" valueReference="137" description="Ground roll: x accelerometer bias, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="ground_roll_accel_bias_x" valueReference="137" description="Ground roll: x accelerometer bias, shared by the configurations: fitted on the approach and the free roll together (equal to approach_accel_bias_x), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 139 -->
@@ -617,7 +617,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="ground_roll_accel_bias_z" valueReference="140" description="Ground roll: z accelerometer bias, fitted on the free roll (prior: the aircraft file, or the approach where it identified the factor separately), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="ground_roll_accel_bias_z" valueReference="140" description="Ground roll: z accelerometer bias, shared by the configurations: fitted on the approach and the free roll together (equal to approach_accel_bias_z), frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 142 -->

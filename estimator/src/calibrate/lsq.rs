@@ -31,6 +31,16 @@
 //! Covariance: the posterior of the free factors (with the rolling-resistance
 //! nuisance marginalised) plus the fixed factors' prior variance propagated
 //! through the cross terms; the full matrix is returned.
+//!
+//! One implementation for the offline and the real-time calibration: the
+//! rows go into [`Stats`], fixed-size sufficient statistics per equation
+//! group (`sum r0^2`, `sum a r0`, `sum a a^T` over the parameters and the
+//! nuisance, the same lag-1 products over consecutive frames, row and run
+//! counts), from which the residual RMS and the autocorrelation at any
+//! parameter values are quadratic forms; [`fit_stats`] solves from them,
+//! allocation-free (fixed-size Cholesky). The offline [`fit`] feeds its
+//! rows into a [`Stats`] and words the result; the real-time calibrator
+//! ([`super::online`]) accumulates frame by frame into one.
 
 // Matrix code on fixed-size arrays: index loops read as the algebra.
 #![allow(clippy::needless_range_loop)]
