@@ -528,10 +528,11 @@ enum State {
     Bound(f64, FactorReason),
 }
 
-/// Fixed-size Cholesky inverse; `None` when not positive definite.
-fn spd_inverse(a: &[[f64; NE]; NE]) -> Option<[[f64; NE]; NE]> {
+/// Fixed-size Cholesky inverse of the leading `n x n` block; `None` when
+/// not positive definite.
+fn spd_inverse(a: &[[f64; NE]; NE], n: usize) -> Option<[[f64; NE]; NE]> {
     let mut l = [[0.0; NE]; NE];
-    for i in 0..NE {
+    for i in 0..n {
         for j in 0..=i {
             let mut s = a[i][j];
             for k in 0..j {
@@ -549,18 +550,18 @@ fn spd_inverse(a: &[[f64; NE]; NE]) -> Option<[[f64; NE]; NE]> {
     }
     // inv = L^-T L^-1, column by column.
     let mut inv = [[0.0; NE]; NE];
-    for c in 0..NE {
+    for c in 0..n {
         let mut y = [0.0; NE];
-        for i in 0..NE {
+        for i in 0..n {
             let mut s = if i == c { 1.0 } else { 0.0 };
             for k in 0..i {
                 s -= l[i][k] * y[k];
             }
             y[i] = s / l[i][i];
         }
-        for i in (0..NE).rev() {
+        for i in (0..n).rev() {
             let mut s = y[i];
-            for k in i + 1..NE {
+            for k in i + 1..n {
                 s -= l[k][i] * inv[k][c];
             }
             inv[i][c] = s / l[i][i];
@@ -640,24 +641,35 @@ fn solve(st: &Stats, w: &[f64; NG], d: &[f64; NE], free: &[bool; NP], prior: &[f
     if out.n_free() == 0 {
         return out;
     }
-    // The free parameters and the nuisance; identity elsewhere, so the
-    // inverse's free block is the free block's inverse.
+    // The free parameters and the nuisance, packed; identity elsewhere in
+    // the unpacked inverse.
     let ext = |i: usize| i == RR || free[i];
     let pe = |i: usize| if i == RR { 1.0 } else { prior[i] };
+    let mut idx = [0usize; NE];
+    let mut m = 0;
+    for i in (0..NE).filter(|&i| ext(i)) {
+        idx[m] = i;
+        m += 1;
+    }
     let mut a = [[0.0; NE]; NE];
-    for i in 0..NE {
-        if !ext(i) {
-            a[i][i] = 1.0;
-            continue;
+    for p in 0..m {
+        for q in 0..m {
+            a[p][q] = nm[idx[p]][idx[q]];
         }
-        for j in (0..NE).filter(|&j| ext(j)) {
-            a[i][j] = nm[i][j];
-        }
-        a[i][i] += 1.0 / (pe(i) * pe(i));
+        a[p][p] += 1.0 / (pe(idx[p]) * pe(idx[p]));
     }
     // The prior makes A positive definite; Cholesky cannot fail unless a
     // prior sigma is zero or not finite (checked by the caller).
-    let inv = spd_inverse(&a).unwrap_or([[0.0; NE]; NE]);
+    let packed = spd_inverse(&a, m).unwrap_or([[0.0; NE]; NE]);
+    let mut inv = [[0.0; NE]; NE];
+    for i in (0..NE).filter(|&i| !ext(i)) {
+        inv[i][i] = 1.0;
+    }
+    for p in 0..m {
+        for q in 0..m {
+            inv[idx[p]][idx[q]] = packed[p][q];
+        }
+    }
     for i in (0..NE).filter(|&i| ext(i)) {
         out.x[i] = (0..NE).filter(|&j| ext(j)).map(|j| inv[i][j] * b[j]).sum();
     }
@@ -715,13 +727,17 @@ fn condition(nm: &[[f64; NE]; NE], idx: &[bool; NP]) -> f64 {
 
 /// Why the data do not determine parameter `j` given the others free
 /// (`free` contains `j`): too little information of its own, or a column
-/// nearly parallel to another one's.
+/// nearly parallel to another one's. The condition number (an eigen
+/// decomposition) only when `worded`: the reasons of the passes before the
+/// last are discarded (each pass starts again from the structural state),
+/// and the real-time fit runs every frame.
 fn not_identified(
     nm: &[[f64; NE]; NE],
     free: &[bool; NP],
     j: usize,
     prior_sigma: f64,
     ratio: f64,
+    worded: bool,
 ) -> FactorReason {
     let own_sigma = 1.0 / nm[j][j].sqrt();
     if !own_sigma.is_finite() || own_sigma > prior_sigma {
@@ -741,7 +757,7 @@ fn not_identified(
             prior_sigma,
             partner,
             correlation,
-            condition_number: condition(nm, free),
+            condition_number: if worded { condition(nm, free) } else { f64::NAN },
         },
         None => FactorReason::NotNarrowed {
             ratio,
@@ -906,7 +922,8 @@ pub fn fit_stats(
             if let Some((j, ratio)) = worst {
                 if ratio > limits.max_posterior_prior_ratio {
                     let (nm, _) = normal(st, &w, &d);
-                    state[j] = State::Prior(not_identified(&nm, &free, j, prior_sigma[j], ratio));
+                    let worded = pass + 1 == PASSES;
+                    state[j] = State::Prior(not_identified(&nm, &free, j, prior_sigma[j], ratio, worded));
                     continue;
                 }
             }
@@ -1280,7 +1297,7 @@ mod tests {
                 a[i][j] = 1.0 / (1.0 + i as f64 + j as f64) + if i == j { 1.0 } else { 0.0 };
             }
         }
-        let inv = spd_inverse(&a).unwrap();
+        let inv = spd_inverse(&a, NE).unwrap();
         for i in 0..NE {
             for j in 0..NE {
                 let p: f64 = (0..NE).map(|k| a[i][k] * inv[k][j]).sum();
@@ -1288,6 +1305,6 @@ mod tests {
             }
         }
         a[2][2] = -1.0;
-        assert!(spd_inverse(&a).is_none());
+        assert!(spd_inverse(&a, NE).is_none());
     }
 }
