@@ -619,6 +619,17 @@ fn normal(st: &Stats, w: &[f64; NG], d: &[f64; NE]) -> ([[f64; NE]; NE], [f64; N
     (nm, b)
 }
 
+/// The priors' information on the packed free parameters and the nuisance
+/// (`idx`: their parameter indices, [`RR`] for the nuisance): `1 / sigma^2`
+/// on the diagonal, one sigma of the file's rolling resistance for the
+/// nuisance. The one place the prior enters the normal matrix.
+fn add_prior_information(a: &mut [[f64; NE]; NE], idx: &[usize], prior: &[f64; NP]) {
+    for (p, &i) in idx.iter().enumerate() {
+        let s = if i == RR { 1.0 } else { prior[i] };
+        a[p][p] += 1.0 / (s * s);
+    }
+}
+
 /// MAP solve over the free parameters with Gaussian priors `prior` (one
 /// sigma each, about the a priori value), the fixed ones at offsets `d`.
 /// The free roll's reference, the file's rolling resistance, is uncertain:
@@ -644,7 +655,6 @@ fn solve(st: &Stats, w: &[f64; NG], d: &[f64; NE], free: &[bool; NP], prior: &[f
     // The free parameters and the nuisance, packed; identity elsewhere in
     // the unpacked inverse.
     let ext = |i: usize| i == RR || free[i];
-    let pe = |i: usize| if i == RR { 1.0 } else { prior[i] };
     let mut idx = [0usize; NE];
     let mut m = 0;
     for i in (0..NE).filter(|&i| ext(i)) {
@@ -656,8 +666,8 @@ fn solve(st: &Stats, w: &[f64; NG], d: &[f64; NE], free: &[bool; NP], prior: &[f
         for q in 0..m {
             a[p][q] = nm[idx[p]][idx[q]];
         }
-        a[p][p] += 1.0 / (pe(idx[p]) * pe(idx[p]));
     }
+    add_prior_information(&mut a, &idx[..m], prior);
     // The prior makes A positive definite; Cholesky cannot fail unless a
     // prior sigma is zero or not finite (checked by the caller).
     let packed = spd_inverse(&a, m).unwrap_or([[0.0; NE]; NE]);
