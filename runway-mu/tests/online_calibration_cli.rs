@@ -3,9 +3,8 @@
 //! and the approach and ground-roll factors of an approach landing.
 //!
 //! Needs the packaged FMU (`cargo xtask fmu`; `RUNWAY_FRICTION_FMU_DIR`
-//! points elsewhere). An FMU built before the real-time calibration (no
-//! parameter `online_calibration`) is checked for the clear refusal instead,
-//! and the test says so loudly on stderr.
+//! points elsewhere); an FMU without the parameter `online_calibration`
+//! (a stale package from before the real-time calibration) fails the test.
 
 use runway_friction_fmi_master::{CoSimFmu, FmiVersion};
 use std::path::{Path, PathBuf};
@@ -58,16 +57,14 @@ fn online_calibration_summary_carries_state_and_ground_roll_factors() {
     let out = runway_mu(&args);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
-    if !has_online_calibration(&fmu) {
-        eprintln!(
-            "\n*** {} has no real-time calibration (parameter online_calibration): \
-             checking the refusal only, NOT the calibrated summary ***\n",
-            fmu.display()
-        );
-        assert!(!out.status.success());
-        assert!(err.contains("no parameter online_calibration"), "{err}");
-        return;
-    }
+    // The packaged FMU is this workspace's: it must have the real-time
+    // calibration (a stale `target/fmu` from before it fails here rather
+    // than passing on the refusal path).
+    assert!(
+        has_online_calibration(&fmu),
+        "{} has no parameter online_calibration: stale FMU, rebuild with `cargo xtask fmu`",
+        fmu.display()
+    );
     assert!(out.status.success(), "{err}");
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let c = &v["online_calibration"];
