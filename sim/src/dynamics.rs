@@ -267,12 +267,18 @@ pub struct Simulator {
     spoilers: RateLimited,
     engines: [EngineState; MAX_ENGINES],
     autopilot: Option<Autopilot>,
-    truth: TruthSample,
+    /// Boxed, with a spare of each (below), so that the truth evaluation
+    /// fills a sample in place and the step swaps pointers instead of
+    /// copying whole samples.
+    truth: Box<TruthSample>,
     /// The state derivative at the current state (from the truth evaluation):
     /// the multirate scheme's predictor.
     dx_truth: StateVec,
     /// The truth evaluation's kinematics and aerodynamics at the current state.
-    step_start: StepStart,
+    step_start: Box<StepStart>,
+    /// The previous truth sample's and step start's buffers, which the next
+    /// truth evaluation overwrites field by field (every field is written).
+    spare: Option<(Box<TruthSample>, Box<StepStart>)>,
     /// Per engine: thrust direction and position from the CG (body axes)
     /// and the spool lag's factor over one step.
     engine_constants: Vec<(Vec3<Body>, Vec3<Body>, f64)>,
@@ -496,9 +502,10 @@ impl Simulator {
             spoilers: RateLimited::default(),
             engines: [EngineState::default(); MAX_ENGINES],
             autopilot: None,
-            truth: TruthSample::default(),
+            truth: Box::default(),
             dx_truth: [0.0; NX],
-            step_start: StepStart::default(),
+            step_start: Box::default(),
+            spare: None,
             engine_constants: Vec::new(),
             thrust_type: Vec::new(),
             lapse_type: Vec::new(),
@@ -586,8 +593,9 @@ impl Simulator {
 
     /// The truth (and the derivative) at the current state and controls.
     fn refresh_truth(&mut self) {
-        let mut start = StepStart::default();
-        let mut truth = TruthSample::default();
+        // The evaluation writes every field of both, so the previous
+        // step's buffers are reused as they are.
+        let (mut truth, mut start) = self.spare.take().unwrap_or_default();
         let dx = self.evaluate_with(
             self.time_s(),
             &self.x,
@@ -597,8 +605,9 @@ impl Simulator {
             Some(&mut start),
         );
         self.dx_truth = dx;
-        self.truth = truth;
-        self.step_start = start;
+        let truth = std::mem::replace(&mut self.truth, truth);
+        let start = std::mem::replace(&mut self.step_start, start);
+        self.spare = Some((truth, start));
     }
     /// Free-rolling wheel speeds at the current ground speed.
     pub fn spin_up_wheels(&mut self) {

@@ -185,6 +185,11 @@ pub fn run_landing(
     run_landing_with(aircraft, scenario, options, &mut est, None, progress)
 }
 
+/// The run length [`run_landing_with`] reserves its sample vectors for:
+/// the thesis landing lasts about 18 s, a landing from the 400 ft
+/// approach about a minute.
+const RESERVED_DURATION_S: f64 = 64.0;
+
 /// Simulate, record and estimate with `est` (for example the FMU), showing
 /// every sample to `recorder` when given. On an estimator error the run
 /// stops and the error is returned; the recorder stays with the caller, who
@@ -201,9 +206,20 @@ pub fn run_landing_with(
         Simulator::new(options.truth.clone(), scenario.clone(), options.seed).map_err(SimError::Invalid)?;
     let mut fdr = FdrRecorder::new(options.fdr.clone(), aircraft).map_err(SimError::Invalid)?;
 
-    let mut truth = Vec::new();
-    let mut frames = Vec::new();
-    let mut estimates = Vec::new();
+    // Room for the samples of a landing up to `RESERVED_DURATION_S` (or
+    // the scenario's time limit, if shorter): the vectors then do not
+    // reallocate and copy their frames as they grow (longer runs grow
+    // as usual).
+    let reserved_s = scenario.landing.max_time_s.min(RESERVED_DURATION_S);
+    let reserve = |rate_hz: f64| (reserved_s * rate_hz).ceil() as usize + 1;
+    let n_frames = reserve(options.fdr.frame_rate_hz);
+    let mut truth = Vec::with_capacity(if options.keep_truth {
+        reserve(1.0 / sim.step_s())
+    } else {
+        0
+    });
+    let mut frames = Vec::with_capacity(n_frames);
+    let mut estimates = Vec::with_capacity(n_frames);
     let (mut roll, mut braking, mut lat) = (Phase::default(), Phase::default(), Phase::default());
     let (mut fb_start, mut fb_end) = (f64::NAN, f64::NAN);
     let mut x_td = f64::NAN;
