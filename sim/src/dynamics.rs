@@ -578,6 +578,10 @@ impl Simulator {
     pub fn time_s(&self) -> f64 {
         self.step_index as f64 * self.dt
     }
+    /// The time the next [`Self::step`] ends at (its truth sample's time).
+    pub fn next_time_s(&self) -> f64 {
+        (self.step_index + 1) as f64 * self.dt
+    }
     /// Truth at the current time.
     pub fn truth(&self) -> &TruthSample {
         &self.truth

@@ -391,8 +391,12 @@ pub struct FdrRecorder {
     n_engines: usize,
     held_height_m: f64,
     /// The previous truth sample (the sampling instants between it and the
-    /// current one are interpolated).
-    prev: Option<TruthSample>,
+    /// current one are interpolated), held apart from its flag so that not
+    /// keeping a sample costs no copy of it (an `Option` of it, its flag in
+    /// a niche, was copied whole either way).
+    prev: TruthSample,
+    /// Whether `prev` holds the previous truth sample.
+    has_prev: bool,
     /// The earliest of `next_sample_s` (no parameter is due before it).
     next_instant_s: f64,
 }
@@ -424,7 +428,8 @@ impl FdrRecorder {
             mass_kg: aircraft.mass.mass_kg,
             n_engines: aircraft.engines.len(),
             held_height_m: 0.0,
-            prev: None,
+            prev: TruthSample::default(),
+            has_prev: false,
             next_instant_s: 0.0,
         })
     }
@@ -487,12 +492,25 @@ impl FdrRecorder {
     /// Where the instants fall on truth samples (within 1 ns) the sample is
     /// used as it is.
     pub fn push(&mut self, t: &TruthSample) -> Option<FdrFrame> {
+        self.push_before(t, f64::INFINITY)
+    }
+
+    /// [`Self::push`] from a caller that knows the time of the truth sample
+    /// it will push next (a simulator's next step, `next_time_s` exactly
+    /// as that sample will carry it; `f64::INFINITY` when unknown): the
+    /// recorder keeps a copy of `t` for the interpolation only when a
+    /// parameter's instant or the next frame falls before `next_time_s`,
+    /// the only case in which the next push reads it (the frames are the
+    /// same as [`Self::push`]'s, bit for bit, when the next sample does
+    /// come at `next_time_s`; a later one has the instants between it and
+    /// `t` sampled from it rather than interpolated).
+    pub fn push_before(&mut self, t: &TruthSample, next_time_s: f64) -> Option<FdrFrame> {
         let frame_time = self.next_frame as f64 * self.frame_interval_s();
         let frame_due = t.time_s + SAMPLE_TIME_EPS_S >= frame_time;
         // Parameters due at or before the frame go into it, later ones after.
         self.sample_due(t, if frame_due { frame_time } else { t.time_s });
         if frame_due || !self.has_value {
-            self.held_height_m = match &self.prev {
+            self.held_height_m = match self.previous() {
                 Some(p) if frame_due && frame_time < t.time_s - SAMPLE_TIME_EPS_S => {
                     let f = (frame_time - p.time_s) / (t.time_s - p.time_s);
                     p.aero_height_m + f * (t.aero_height_m - p.aero_height_m)
@@ -501,16 +519,31 @@ impl FdrRecorder {
             };
         }
         self.has_value = true;
-        let frame = if frame_due {
-            self.next_frame += 1;
-            let f = self.frame(frame_time);
-            self.sample_due(t, t.time_s);
-            Some(f)
-        } else {
-            None
-        };
-        self.prev = Some(*t);
-        frame
+        if !frame_due {
+            self.keep_previous(t, next_time_s);
+            return None;
+        }
+        self.next_frame += 1;
+        let f = self.frame(frame_time);
+        self.sample_due(t, t.time_s);
+        self.keep_previous(t, next_time_s);
+        Some(f)
+    }
+
+    /// Keep `t` for the next push's interpolation if a parameter's instant
+    /// or the next frame falls before `next_time_s` (`next_instant_s` is the
+    /// earliest parameter instant), the only case in which that push reads it.
+    fn keep_previous(&mut self, t: &TruthSample, next_time_s: f64) {
+        let next_frame_s = self.next_frame as f64 * self.frame_interval_s();
+        self.has_prev = self.next_instant_s.min(next_frame_s) < next_time_s;
+        if self.has_prev {
+            self.prev = *t;
+        }
+    }
+
+    /// The previous truth sample, if kept.
+    fn previous(&self) -> Option<&TruthSample> {
+        self.has_prev.then_some(&self.prev)
     }
 
     /// Sample every parameter whose next instant is at or before `limit_s`
@@ -526,7 +559,7 @@ impl FdrRecorder {
             }
             let spec = self.specs[ch];
             let discrete = ch == Channel::AirGround as usize;
-            let mut v = match &self.prev {
+            let mut v = match self.previous() {
                 Some(p) if instant < t.time_s - SAMPLE_TIME_EPS_S && p.time_s < instant => {
                     let f = (instant - p.time_s) / (t.time_s - p.time_s);
                     let (v0, v1) = (Self::measure(ch, p), Self::measure(ch, t));

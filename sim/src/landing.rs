@@ -250,7 +250,9 @@ pub fn run_landing_with(
         if let Some(r) = recorder.as_deref_mut() {
             r.truth(t, sim.finished()).map_err(SimError::Observer)?;
         }
-        if let Some(f) = fdr.push(t) {
+        // The next truth sample is the next step's: the recorder copies this
+        // one only when it will interpolate between the two.
+        if let Some(f) = fdr.push_before(t, sim.next_time_s()) {
             let e = est.step(&f.sample).map_err(SimError::EstimatorStep)?;
             if let Some(r) = recorder.as_deref_mut() {
                 r.frame(&f, &e).map_err(SimError::Observer)?;

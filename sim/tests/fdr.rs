@@ -160,3 +160,26 @@ fn steps_off_the_recorder_grid_are_interpolated_at_the_sampling_instants() {
         assert_eq!(f.sample.on_ground, Some(t_wow > 0.6), "air/ground at {t}");
     }
 }
+
+/// `push_before` (the simulator loop's call, which keeps the previous truth
+/// sample only when an instant falls before the next sample) records the
+/// same frames, bit for bit, as `push`, which always keeps it: here on a
+/// 30 ms truth step, which falls between most of the Appendix-M sampling
+/// instants, so the interpolation between samples is exercised throughout.
+#[test]
+fn push_before_records_the_same_frames_as_push() {
+    let truth: Vec<TruthSample> = synthetic(4001).into_iter().step_by(30).collect();
+    let expected = record(FdrConfig::appendix_m(), &truth);
+    let mut r = FdrRecorder::new(FdrConfig::appendix_m(), &Aircraft::default_bizjet()).unwrap();
+    let got: Vec<FdrFrame> = truth
+        .iter()
+        .enumerate()
+        .filter_map(|(k, t)| r.push_before(t, truth.get(k + 1).map_or(f64::INFINITY, |n| n.time_s)))
+        .collect();
+    assert_eq!(got.len(), expected.len());
+    assert!(expected.len() > 30);
+    for (g, e) in got.iter().zip(&expected) {
+        let bits = |f: &FdrFrame| f.raw.map(f64::to_bits);
+        assert_eq!(bits(g), bits(e), "frame at {} s", e.sample.time_s);
+    }
+}
