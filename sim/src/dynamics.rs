@@ -824,7 +824,13 @@ impl Simulator {
     fn leg_kinematics(&self, x: &StateVec, steering_rad: f64) -> [LegKinematics; N_GEAR] {
         let c = Rotation::<Body, Runway>::from_quaternion_wxyz(quat_components(x));
         let body = Self::body_state(x, &c);
-        [0, 1, 2].map(|i| self.gear[i].kinematics(&body, if i == NOSE { steering_rad } else { 0.0 }))
+        // Built in place (an array `map` assembled the legs on the stack
+        // and copied them out).
+        [
+            self.gear[NOSE].kinematics(&body, steering_rad),
+            self.gear[LEFT].kinematics(&body, 0.0),
+            self.gear[RIGHT].kinematics(&body, 0.0),
+        ]
     }
 
     /// State derivative at `(t, x)` under `u`; the truth is written to
