@@ -1180,8 +1180,12 @@ impl Simulator {
             }
         };
         // At the step's start the truth has just evaluated the rolling coefficient.
-        let rr0 = [0, 1, 2].map(|i| self.truth.gear[i].rolling_coefficient);
-        let rr1 = [0, 1, 2].map(|i| rolling(&kin1[i], i));
+        let rr0 = [NOSE, LEFT, RIGHT].map(|i| self.truth.gear[i].rolling_coefficient);
+        let rr1 = [
+            rolling(&kin1[NOSE], NOSE),
+            rolling(&kin1[LEFT], LEFT),
+            rolling(&kin1[RIGHT], RIGHT),
+        ];
         let lerp = |a: f64, b: f64, f: f64| a + (b - a) * f;
         let mut omega = [x0[WHEEL], x0[WHEEL + 1], x0[WHEEL + 2]];
         let mut slip = [x0[SLIP], x0[SLIP + 1], x0[SLIP + 2]];
