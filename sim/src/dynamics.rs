@@ -834,8 +834,8 @@ impl Simulator {
     }
 
     /// State derivative at `(t, x)` under `u`; the truth is written to
-    /// `truth_out` when given (the Runge-Kutta stages do not need it; a
-    /// default sample, whose fields this fills); with
+    /// `truth_out` when given (the Runge-Kutta stages do not need it; every
+    /// field is written, so the previous step's sample is reused); with
     /// `record` (the truth evaluation) the legs' kinematics, the
     /// aerodynamics and the air state are kept for the next step's first
     /// stage.
@@ -845,7 +845,7 @@ impl Simulator {
         x: &StateVec,
         u: &Controls,
         tyres: TyreForces,
-        truth_out: Option<&mut TruthSample>,
+        mut truth_out: Option<&mut TruthSample>,
         mut record: Option<&mut StepStart>,
     ) -> StateVec {
         let full = truth_out.is_some();
@@ -859,7 +859,6 @@ impl Simulator {
         let body = Self::body_state(x, &c);
 
         let mut dx = [0.0; NX];
-        let mut gear_truth = [GearTruth::default(); N_GEAR];
         let mut tyre_f_b = Vec3::<Body>::zero();
         let mut tyre_m_b = Vec3::<Body>::zero();
         match tyres {
@@ -893,8 +892,9 @@ impl Simulator {
                     }
                     dx[WHEEL + i] = out.wheel_acceleration_radps2;
                     dx[SLIP + i] = out.tyre_slip_rate_per_s;
-                    if full {
-                        gear_truth[i] = GearTruth {
+                    // The legs' truth straight into the sample.
+                    if let Some(tr) = truth_out.as_deref_mut() {
+                        tr.gear[i] = GearTruth {
                             brake_command: self.brake_command[i],
                             antiskid_active: i != NOSE && self.antiskid_active[i - 1],
                             ..out.truth
@@ -903,6 +903,9 @@ impl Simulator {
                 }
             }
             TyreForces::Held(coefficients, _, known, _) => {
+                if let Some(tr) = truth_out.as_deref_mut() {
+                    tr.gear = [GearTruth::default(); N_GEAR];
+                }
                 for (i, leg) in self.gear.iter().enumerate() {
                     let k = match known {
                         Some(kin) => kin[i],
@@ -991,11 +994,10 @@ impl Simulator {
         let Some(truth) = truth_out else {
             return dx;
         };
-        // Truth outputs (into the caller's default sample: no copy of a
-        // whole sample here).
+        // Truth outputs (into the caller's sample, every field: no copy of a
+        // whole sample here; the legs' truth was written above).
         truth.time_s = t;
         truth.mass_kg = ac.mass.mass_kg;
-        truth.gear = gear_truth;
         let qn = quat(x);
         let c_rb: Rotation<Body, Runway> = Rotation::from_matrix_unchecked(qn.to_rotation_matrix());
         let runway_euler = c_rb.matrix().euler_angles();
