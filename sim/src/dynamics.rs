@@ -267,12 +267,18 @@ pub struct Simulator {
     spoilers: RateLimited,
     engines: [EngineState; MAX_ENGINES],
     autopilot: Option<Autopilot>,
-    truth: TruthSample,
+    /// Boxed, with a spare of each (below), so that the truth evaluation
+    /// fills a sample in place and the step swaps pointers instead of
+    /// copying whole samples.
+    truth: Box<TruthSample>,
     /// The state derivative at the current state (from the truth evaluation):
     /// the multirate scheme's predictor.
     dx_truth: StateVec,
     /// The truth evaluation's kinematics and aerodynamics at the current state.
-    step_start: StepStart,
+    step_start: Box<StepStart>,
+    /// The previous truth sample's and step start's buffers, which the next
+    /// truth evaluation overwrites field by field (every field is written).
+    spare: Option<(Box<TruthSample>, Box<StepStart>)>,
     /// Per engine: thrust direction and position from the CG (body axes)
     /// and the spool lag's factor over one step.
     engine_constants: Vec<(Vec3<Body>, Vec3<Body>, f64)>,
@@ -496,9 +502,10 @@ impl Simulator {
             spoilers: RateLimited::default(),
             engines: [EngineState::default(); MAX_ENGINES],
             autopilot: None,
-            truth: TruthSample::default(),
+            truth: Box::default(),
             dx_truth: [0.0; NX],
-            step_start: StepStart::default(),
+            step_start: Box::default(),
+            spare: None,
             engine_constants: Vec::new(),
             thrust_type: Vec::new(),
             lapse_type: Vec::new(),
@@ -571,6 +578,10 @@ impl Simulator {
     pub fn time_s(&self) -> f64 {
         self.step_index as f64 * self.dt
     }
+    /// The time the next [`Self::step`] ends at (its truth sample's time).
+    pub fn next_time_s(&self) -> f64 {
+        (self.step_index + 1) as f64 * self.dt
+    }
     /// Truth at the current time.
     pub fn truth(&self) -> &TruthSample {
         &self.truth
@@ -586,8 +597,9 @@ impl Simulator {
 
     /// The truth (and the derivative) at the current state and controls.
     fn refresh_truth(&mut self) {
-        let mut start = StepStart::default();
-        let mut truth = TruthSample::default();
+        // The evaluation writes every field of both, so the previous
+        // step's buffers are reused as they are.
+        let (mut truth, mut start) = self.spare.take().unwrap_or_default();
         let dx = self.evaluate_with(
             self.time_s(),
             &self.x,
@@ -597,8 +609,9 @@ impl Simulator {
             Some(&mut start),
         );
         self.dx_truth = dx;
-        self.truth = truth;
-        self.step_start = start;
+        let truth = std::mem::replace(&mut self.truth, truth);
+        let start = std::mem::replace(&mut self.step_start, start);
+        self.spare = Some((truth, start));
     }
     /// Free-rolling wheel speeds at the current ground speed.
     pub fn spin_up_wheels(&mut self) {
@@ -811,12 +824,18 @@ impl Simulator {
     fn leg_kinematics(&self, x: &StateVec, steering_rad: f64) -> [LegKinematics; N_GEAR] {
         let c = Rotation::<Body, Runway>::from_quaternion_wxyz(quat_components(x));
         let body = Self::body_state(x, &c);
-        [0, 1, 2].map(|i| self.gear[i].kinematics(&body, if i == NOSE { steering_rad } else { 0.0 }))
+        // Built in place (an array `map` assembled the legs on the stack
+        // and copied them out).
+        [
+            self.gear[NOSE].kinematics(&body, steering_rad),
+            self.gear[LEFT].kinematics(&body, 0.0),
+            self.gear[RIGHT].kinematics(&body, 0.0),
+        ]
     }
 
     /// State derivative at `(t, x)` under `u`; the truth is written to
-    /// `truth_out` when given (the Runge-Kutta stages do not need it; a
-    /// default sample, whose fields this fills); with
+    /// `truth_out` when given (the Runge-Kutta stages do not need it; every
+    /// field is written, so the previous step's sample is reused); with
     /// `record` (the truth evaluation) the legs' kinematics, the
     /// aerodynamics and the air state are kept for the next step's first
     /// stage.
@@ -826,7 +845,7 @@ impl Simulator {
         x: &StateVec,
         u: &Controls,
         tyres: TyreForces,
-        truth_out: Option<&mut TruthSample>,
+        mut truth_out: Option<&mut TruthSample>,
         mut record: Option<&mut StepStart>,
     ) -> StateVec {
         let full = truth_out.is_some();
@@ -840,7 +859,6 @@ impl Simulator {
         let body = Self::body_state(x, &c);
 
         let mut dx = [0.0; NX];
-        let mut gear_truth = [GearTruth::default(); N_GEAR];
         let mut tyre_f_b = Vec3::<Body>::zero();
         let mut tyre_m_b = Vec3::<Body>::zero();
         match tyres {
@@ -874,8 +892,9 @@ impl Simulator {
                     }
                     dx[WHEEL + i] = out.wheel_acceleration_radps2;
                     dx[SLIP + i] = out.tyre_slip_rate_per_s;
-                    if full {
-                        gear_truth[i] = GearTruth {
+                    // The legs' truth straight into the sample.
+                    if let Some(tr) = truth_out.as_deref_mut() {
+                        tr.gear[i] = GearTruth {
                             brake_command: self.brake_command[i],
                             antiskid_active: i != NOSE && self.antiskid_active[i - 1],
                             ..out.truth
@@ -884,6 +903,9 @@ impl Simulator {
                 }
             }
             TyreForces::Held(coefficients, _, known, _) => {
+                if let Some(tr) = truth_out.as_deref_mut() {
+                    tr.gear = [GearTruth::default(); N_GEAR];
+                }
                 for (i, leg) in self.gear.iter().enumerate() {
                     let k = match known {
                         Some(kin) => kin[i],
@@ -972,11 +994,10 @@ impl Simulator {
         let Some(truth) = truth_out else {
             return dx;
         };
-        // Truth outputs (into the caller's default sample: no copy of a
-        // whole sample here).
+        // Truth outputs (into the caller's sample, every field: no copy of a
+        // whole sample here; the legs' truth was written above).
         truth.time_s = t;
         truth.mass_kg = ac.mass.mass_kg;
-        truth.gear = gear_truth;
         let qn = quat(x);
         let c_rb: Rotation<Body, Runway> = Rotation::from_matrix_unchecked(qn.to_rotation_matrix());
         let runway_euler = c_rb.matrix().euler_angles();
@@ -1161,8 +1182,12 @@ impl Simulator {
             }
         };
         // At the step's start the truth has just evaluated the rolling coefficient.
-        let rr0 = [0, 1, 2].map(|i| self.truth.gear[i].rolling_coefficient);
-        let rr1 = [0, 1, 2].map(|i| rolling(&kin1[i], i));
+        let rr0 = [NOSE, LEFT, RIGHT].map(|i| self.truth.gear[i].rolling_coefficient);
+        let rr1 = [
+            rolling(&kin1[NOSE], NOSE),
+            rolling(&kin1[LEFT], LEFT),
+            rolling(&kin1[RIGHT], RIGHT),
+        ];
         let lerp = |a: f64, b: f64, f: f64| a + (b - a) * f;
         let mut omega = [x0[WHEEL], x0[WHEEL + 1], x0[WHEEL + 2]];
         let mut slip = [x0[SLIP], x0[SLIP + 1], x0[SLIP + 2]];
