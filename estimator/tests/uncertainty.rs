@@ -8,56 +8,7 @@
 mod common;
 
 use common::*;
-use runway_friction_estimator::{Aircraft, Estimate, Estimator, EstimatorConfig, EulerAngles, Vec3};
-
-/// xorshift64* with Box-Muller: deterministic standard normals.
-struct Normal(u64);
-impl Normal {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    fn next(&mut self) -> f64 {
-        let (u1, u2) = (self.uniform(), self.uniform());
-        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-    }
-}
-
-fn scaled(ac: &Aircraft, lift: f64, drag: f64) -> Aircraft {
-    let mut a = ac.clone();
-    let m = &mut a.aero;
-    for c in [
-        &mut m.cl0,
-        &mut m.cl_alpha_per_rad,
-        &mut m.cl_flap_per_rad,
-        &mut m.cl_spoiler,
-        &mut m.cl_q,
-    ] {
-        *c *= lift;
-    }
-    for c in [
-        &mut m.cm0,
-        &mut m.cm_alpha_per_rad,
-        &mut m.cm_flap_per_rad,
-        &mut m.cm_spoiler,
-        &mut m.cm_q,
-    ] {
-        *c *= lift;
-    }
-    // Induced drag scales with CL^2: keep it a drag error, not a lift one.
-    m.cd_induced_k *= drag / (lift * lift);
-    for c in [
-        &mut m.cd0,
-        &mut m.cd_gear,
-        &mut m.cd_flap_per_rad,
-        &mut m.cd_spoiler,
-    ] {
-        *c *= drag;
-    }
-    a
-}
+use runway_friction_estimator::{Estimate, Estimator, EstimatorConfig};
 
 /// Coverage fractions (1 sigma, 2 sigma) for mu_longitudinal and mu_braking.
 fn coverage(case: &Case, runs: usize, seed: u64) -> ([f64; 2], [f64; 2]) {
@@ -72,30 +23,11 @@ fn coverage(case: &Case, runs: usize, seed: u64) -> ([f64; 2], [f64; 2]) {
     let mut rng = Normal(seed);
     let mut hits = [[0usize; 2]; 2];
     for _ in 0..runs {
-        let ac = scaled(
-            &b.aircraft,
-            1.0 + u.lift_fraction() * rng.next(),
-            1.0 + u.drag_fraction() * rng.next(),
-        );
-        let mass = 1.0 + u.mass_fraction * rng.next();
-        let thrust = 1.0 + u.thrust_fraction * rng.next();
-        let bias = Vec3::new(rng.next(), rng.next(), rng.next()) * u.specific_force_bias_mps2;
-        let pitch_offset = u.attitude_rad * rng.next();
-        let mut est = Estimator::new(ac, cfg.clone()).unwrap();
+        let p = Perturbation::draw(&b.aircraft, &mut rng);
+        let mut est = Estimator::new(p.aircraft.clone(), cfg.clone()).unwrap();
         let mut e = Estimate::default();
         for s in &b.samples {
-            let mut s = *s;
-            s.mass_kg *= mass;
-            s.net_thrust_n.iter_mut().for_each(|t| *t *= thrust);
-            s.specific_force_body_mps2 = s.specific_force_body_mps2
-                + bias
-                + Vec3::new(rng.next(), rng.next(), rng.next()) * u.specific_force_mps2;
-            let a = s.attitude;
-            s.attitude = EulerAngles::new(
-                a.roll_rad + u.attitude_rad * rng.next(),
-                a.pitch_rad + pitch_offset + u.attitude_rad * rng.next(),
-                a.yaw_rad + u.attitude_rad * rng.next(),
-            );
+            let s = p.sample(s, &u, &mut rng);
             e = est.step(&s);
         }
         assert!(e.valid);

@@ -73,18 +73,9 @@ fn main() {
             };
             let r = run_landing(&ac, &sc, &opts, |_| {}).expect("the landing runs");
             let (t0, t1) = (r.summary.full_braking_start_s, r.summary.full_braking_end_s);
-            let (fric, load) =
-                r.truth
-                    .iter()
-                    .filter(|t| t.time_s >= t0 && t.time_s <= t1)
-                    .fold((0.0, 0.0), |(f, n), t| {
-                        let (a, b) = (&t.gear[1], &t.gear[2]);
-                        (
-                            f + a.longitudinal_friction_n + b.longitudinal_friction_n,
-                            n + a.normal_load_n + b.normal_load_n,
-                        )
-                    });
-            let truth = fric / load;
+            let truth = r
+                .truth_main_gear_mu_full_braking()
+                .expect("truth samples in full braking");
             let cfg = estimator_config(&ac, &sc, &opts).expect("config");
             let recorded: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();
             for (file, a, samples) in [

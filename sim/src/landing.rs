@@ -129,6 +129,29 @@ pub struct LandingResult {
     pub summary: Summary,
 }
 
+impl LandingResult {
+    /// The truth's own main-gear tyre coefficient over full braking: the
+    /// main legs' longitudinal friction over their normal load, summed over
+    /// the truth samples between the summary's full-braking start and end.
+    /// It is the quantity the estimator's `mu_braking` measures (like
+    /// against like; the aircraft-level `mu_true` also counts the nose
+    /// wheel's rolling resistance). `None` without truth samples in that
+    /// interval (run with `RunOptions::keep_truth`).
+    pub fn truth_main_gear_mu_full_braking(&self) -> Option<f64> {
+        let (t0, t1) = (self.summary.full_braking_start_s, self.summary.full_braking_end_s);
+        let (friction_n, load_n) = self
+            .truth
+            .iter()
+            .filter(|t| t.time_s >= t0 && t.time_s <= t1)
+            .fold((0.0, 0.0), |(f, n), t| {
+                t.gear[1..].iter().fold((f, n), |(f, n), g| {
+                    (f + g.longitudinal_friction_n, n + g.normal_load_n)
+                })
+            });
+        (load_n > 0.0).then(|| friction_n / load_n)
+    }
+}
+
 fn mean(it: impl Iterator<Item = f64>) -> f64 {
     let (s, n) = it.fold((0.0, 0usize), |(s, n), v| (s + v, n + 1));
     if n == 0 {

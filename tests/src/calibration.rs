@@ -127,23 +127,8 @@ pub fn approach_landing_with_truth(surface: &str, seed: u64) -> (Scenario, RunOp
 /// the estimator's `mu_braking` measures: like against like). Needs a
 /// landing run with `keep_truth`.
 pub fn truth_main_tyre_mu(r: &LandingResult) -> f64 {
-    let (t0, t1) = (r.summary.full_braking_start_s, r.summary.full_braking_end_s);
-    let (fric, load) =
-        r.truth
-            .iter()
-            .filter(|t| t.time_s >= t0 && t.time_s <= t1)
-            .fold((0.0, 0.0), |(f, n), t| {
-                let (a, b) = (&t.gear[1], &t.gear[2]);
-                (
-                    f + a.longitudinal_friction_n + b.longitudinal_friction_n,
-                    n + a.normal_load_n + b.normal_load_n,
-                )
-            });
-    assert!(
-        load > 0.0,
-        "no truth frames in full braking (run with keep_truth)"
-    );
-    fric / load
+    r.truth_main_gear_mu_full_braking()
+        .expect("no truth frames in full braking (run with keep_truth)")
 }
 
 /// The correct aircraft file on one landing kept with its truth: the mean

@@ -10,6 +10,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 use runway_friction_estimator::aero::{aero_wrench, thrust_wrench, AeroState};
+use runway_friction_estimator::aircraft::Uncertainty;
 use runway_friction_estimator::atmosphere::air_density_kg_m3;
 use runway_friction_estimator::equilibrium::{Equilibrium, GearForcesBody};
 use runway_friction_estimator::{
@@ -222,4 +223,96 @@ pub fn run(b: &Built, cfg: &EstimatorConfig) -> Estimate {
 
 pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(1.0)
+}
+
+/// xorshift64* with Box-Muller: deterministic standard normals for the
+/// uncertainty Monte Carlos.
+pub struct Normal(pub u64);
+impl Normal {
+    pub fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    pub fn next(&mut self) -> f64 {
+        let (u1, u2) = (self.uniform(), self.uniform());
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+}
+
+/// The aircraft with its lift build-up (and the pitching moment with it)
+/// times `lift` and its drag build-up times `drag`: the file's lift and
+/// drag errors as the uncertainty table declares them. The lift and
+/// parasite-drag lists are the model's own (`AeroModel::scale_lift`,
+/// `scale_parasite_drag`); induced drag scales with CL^2, so its factor is
+/// divided by the lift scale squared to keep it a drag error.
+pub fn scaled(ac: &Aircraft, lift: f64, drag: f64) -> Aircraft {
+    let mut a = ac.clone();
+    let m = &mut a.aero;
+    m.scale_lift(lift);
+    for c in [
+        &mut m.cm0,
+        &mut m.cm_alpha_per_rad,
+        &mut m.cm_flap_per_rad,
+        &mut m.cm_spoiler,
+        &mut m.cm_q,
+    ] {
+        *c *= lift;
+    }
+    m.cd_induced_k *= drag / (lift * lift);
+    m.scale_parasite_drag(drag);
+    m.cd_spoiler *= drag;
+    a
+}
+
+/// One draw of the aircraft-file and recorder errors the uncertainty table
+/// declares (lift, drag, mass, thrust, accelerometer bias, pitch offset),
+/// constant over a run; [`Perturbation::sample`] adds the per-frame noise.
+pub struct Perturbation {
+    pub aircraft: Aircraft,
+    mass: f64,
+    thrust: f64,
+    bias: Vec3<Body>,
+    pitch_offset_rad: f64,
+}
+
+impl Perturbation {
+    pub fn draw(ac: &Aircraft, rng: &mut Normal) -> Self {
+        let u = &ac.uncertainty;
+        let aircraft = scaled(
+            ac,
+            1.0 + u.lift_fraction() * rng.next(),
+            1.0 + u.drag_fraction() * rng.next(),
+        );
+        let mass = 1.0 + u.mass_fraction * rng.next();
+        let thrust = 1.0 + u.thrust_fraction * rng.next();
+        let bias = Vec3::new(rng.next(), rng.next(), rng.next()) * u.specific_force_bias_mps2;
+        let pitch_offset_rad = u.attitude_rad * rng.next();
+        Self {
+            aircraft,
+            mass,
+            thrust,
+            bias,
+            pitch_offset_rad,
+        }
+    }
+
+    /// The recorded frame `s` with this run's errors and fresh noise on the
+    /// specific force and the attitude (`u`: the unperturbed file's table).
+    pub fn sample(&self, s: &FdrSample, u: &Uncertainty, rng: &mut Normal) -> FdrSample {
+        let mut s = *s;
+        s.mass_kg *= self.mass;
+        s.net_thrust_n.iter_mut().for_each(|t| *t *= self.thrust);
+        s.specific_force_body_mps2 = s.specific_force_body_mps2
+            + self.bias
+            + Vec3::new(rng.next(), rng.next(), rng.next()) * u.specific_force_mps2;
+        let a = s.attitude;
+        s.attitude = EulerAngles::new(
+            a.roll_rad + u.attitude_rad * rng.next(),
+            a.pitch_rad + self.pitch_offset_rad + u.attitude_rad * rng.next(),
+            a.yaw_rad + u.attitude_rad * rng.next(),
+        );
+        s
+    }
 }
