@@ -485,7 +485,7 @@
       <Real/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="approach_lift_scale" valueReference="107" description="Approach (airborne) configuration: lift scale (every CL term); the a priori value 1 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="approach_lift_scale" valueReference="107" description="Approach (airborne) configuration: lift scale (every CL term); the a priori value 1 until identified; reaches the ground roll through the configuration coupling" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 109 -->
@@ -497,7 +497,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="approach_drag_scale" valueReference="110" description="Approach (airborne) configuration: drag scale (every CD term); the a priori value 1 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="approach_drag_scale" valueReference="110" description="Approach (airborne) configuration: drag scale (every CD term); the a priori value 1 until identified; reaches the ground roll through the configuration coupling" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 112 -->
@@ -509,7 +509,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="approach_thrust_scale" valueReference="113" description="Approach (airborne) configuration: forward thrust scale; the a priori value 1 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="approach_thrust_scale" valueReference="113" description="Approach (airborne) configuration: forward thrust scale; the a priori value 1 until identified; reaches the ground roll through the configuration coupling" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 115 -->
@@ -521,7 +521,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="approach_pitch_trim" valueReference="116" description="Approach (airborne) configuration: pitching-moment trim added to cm0; the a priori value 0 until identified; reported, not applied to the ground roll" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="approach_pitch_trim" valueReference="116" description="Approach (airborne) configuration: pitching-moment trim added to cm0; the a priori value 0 until identified; reaches the ground roll through the configuration coupling" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 118 -->

@@ -434,8 +434,8 @@ pub mod vr {
 }
 
 /// The approach (airborne) configuration's factors the FMU reports (value,
-/// sigma, status from [`vr::APPROACH_FACTORS`]): reported, not applied to
-/// the ground roll.
+/// sigma, status from [`vr::APPROACH_FACTORS`]): reported, and carried to
+/// the ground roll's through the configuration coupling.
 pub const APPROACH_FACTORS: [FactorKind; 6] = [
     FactorKind::LiftScale,
     FactorKind::DragScale,
@@ -620,16 +620,16 @@ pub const VARIABLES: &[Var] = &[
     integer(104, "calibration_state", OUT, 0, "Real-time calibration: 0 off (online_calibration false), 1 collecting the approach, 2 collecting the free roll, 3 frozen (brakes applied: the ground-roll factors are applied to the outputs); in estimate time (the frame estimate_time describes)"),
     real(105, "mu_longitudinal_uncalibrated", OUT, NONE, NONE, 0.0, "mu_longitudinal with the aircraft file as it is (equal to mu_longitudinal unless calibration_state = 3)"),
     real(106, "mu_braking_uncalibrated", OUT, NONE, NONE, 0.0, "mu_braking with the aircraft file as it is (equal to mu_braking unless calibration_state = 3)"),
-    real(107, "approach_lift_scale", OUT, NONE, NONE, 0.0, "Approach (airborne) configuration: lift scale (every CL term); the a priori value 1 until identified; reported, not applied to the ground roll"),
+    real(107, "approach_lift_scale", OUT, NONE, NONE, 0.0, "Approach (airborne) configuration: lift scale (every CL term); the a priori value 1 until identified; reaches the ground roll through the configuration coupling"),
     real(108, "approach_lift_scale_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of approach_lift_scale (the aircraft file's prior while not identified)"),
     integer(109, "approach_lift_scale_status", OUT, 0, "approach_lift_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
-    real(110, "approach_drag_scale", OUT, NONE, NONE, 0.0, "Approach (airborne) configuration: drag scale (every CD term); the a priori value 1 until identified; reported, not applied to the ground roll"),
+    real(110, "approach_drag_scale", OUT, NONE, NONE, 0.0, "Approach (airborne) configuration: drag scale (every CD term); the a priori value 1 until identified; reaches the ground roll through the configuration coupling"),
     real(111, "approach_drag_scale_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of approach_drag_scale (the aircraft file's prior while not identified)"),
     integer(112, "approach_drag_scale_status", OUT, 0, "approach_drag_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
-    real(113, "approach_thrust_scale", OUT, NONE, NONE, 0.0, "Approach (airborne) configuration: forward thrust scale; the a priori value 1 until identified; reported, not applied to the ground roll"),
+    real(113, "approach_thrust_scale", OUT, NONE, NONE, 0.0, "Approach (airborne) configuration: forward thrust scale; the a priori value 1 until identified; reaches the ground roll through the configuration coupling"),
     real(114, "approach_thrust_scale_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of approach_thrust_scale (the aircraft file's prior while not identified)"),
     integer(115, "approach_thrust_scale_status", OUT, 0, "approach_thrust_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
-    real(116, "approach_pitch_trim", OUT, NONE, NONE, 0.0, "Approach (airborne) configuration: pitching-moment trim added to cm0; the a priori value 0 until identified; reported, not applied to the ground roll"),
+    real(116, "approach_pitch_trim", OUT, NONE, NONE, 0.0, "Approach (airborne) configuration: pitching-moment trim added to cm0; the a priori value 0 until identified; reaches the ground roll through the configuration coupling"),
     real(117, "approach_pitch_trim_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of approach_pitch_trim (the aircraft file's prior while not identified)"),
     integer(118, "approach_pitch_trim_status", OUT, 0, "approach_pitch_trim: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
     real(119, "approach_accel_bias_x", OUT, MPS2, NONE, 0.0, "Approach (airborne) configuration: x accelerometer bias, subtracted from specific_force_x; the a priori value 0 until identified; shared with the ground roll (ground_roll_accel_bias_x)"),

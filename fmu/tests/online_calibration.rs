@@ -63,6 +63,10 @@ fn landing() -> &'static Landing {
         let mut fdr = FdrConfig::appendix_m();
         (fdr.noise, fdr.quantise, fdr.bias) = (true, true, true);
         fdr.seed = 7;
+        // A radio height: the real-time calibrator's approach rows need one
+        // (it cannot know the runway's pressure altitude before touchdown),
+        // and the offline one then uses the same heights.
+        fdr.record_aero_height = true;
         let opts = RunOptions {
             fdr,
             seed: 3,
@@ -228,12 +232,15 @@ fn online_fit_equals_offline_calibrate_on_the_same_frames() {
     // posterior sigma is at most 0.8 of its prior's.
     let ratio = d.ground.combination_ratio;
     assert!(ratio.is_finite() && ratio > 0.0 && ratio < 1.0, "{ratio}");
-    assert_eq!(
-        ratio <= 0.8,
-        d.ground.factor(FactorKind::DragScale).status_code() == 2,
-        "combination ratio {ratio}"
-    );
-    if ratio > 0.8 {
+    // Narrowed: the drag is free, in the combination (2) or identified on
+    // its own (1: the configuration coupling carries the approach's drag).
+    let drag = d.ground.factor(FactorKind::DragScale).status_code();
+    if ratio <= 0.8 {
+        assert!(
+            matches!(drag, 1 | 2),
+            "combination ratio {ratio}, drag status {drag}"
+        );
+    } else {
         // Not narrowed: the default is the offline rule, factor by factor.
         assert_eq!(d.ground.set(), rep.ground.set());
     }

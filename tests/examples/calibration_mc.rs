@@ -11,9 +11,13 @@
 //!
 //! `cargo run --release -p integration-tests --example calibration_mc -- --runs 200`
 //! (options: `--surfaces dry,wet,snow-ice`, `--bound 0.27`, `--seed 9`,
-//! `--threads 2`, `--free-roll S` touchdown to braking, default 4 s).
+//! `--threads 2`, `--free-roll S` touchdown to braking, default 4 s,
+//! `--transfer`: the approach's scales applied to the ground roll).
 
-use integration_tests::calibration::{approach_landing_with_free_roll, draw_perturbation, evaluate, Outcome};
+use estimator::calibrate::CalibrationConfig;
+use integration_tests::calibration::{
+    approach_landing_with_free_roll, draw_perturbation, evaluate_with, Outcome,
+};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -36,6 +40,11 @@ fn main() {
     let surfaces: String = arg(&args, "--surfaces", "dry,wet,snow-ice".to_string());
     // Touchdown to braking (s); 0 keeps the approach default (4 s).
     let free_roll_s: f64 = arg(&args, "--free-roll", 0.0);
+    // The approach's lift, drag, thrust and trim applied to the ground roll.
+    let cal = CalibrationConfig {
+        airborne_to_ground: args.iter().any(|a| a == "--transfer"),
+        ..CalibrationConfig::default()
+    };
     println!("{runs} landings per surface from the approach, recorder noise/quantisation/bias on, CL, CD, thrust, mass each 1 + N(0, {:.3}) bounded at +-{bound}", bound / 2.0);
     for surface in surfaces.split(',') {
         let next = AtomicUsize::new(0);
@@ -55,7 +64,7 @@ fn main() {
                         (free_roll_s > 0.0).then_some(free_roll_s),
                     );
                     let p = draw_perturbation(run_seed ^ 0x5eed, bound);
-                    let o = evaluate(&sc, &opts, &r, p);
+                    let o = evaluate_with(&sc, &opts, &r, p, &cal);
                     out.lock().unwrap().push((i, o));
                 });
             }
@@ -159,10 +168,73 @@ fn main() {
                 integration_tests::calibration::describe(&o.calibration)
             );
         }
+        // Which perturbation drives the change: least squares of the change
+        // on the four factors' offsets (and their products with each other
+        // left out: the response is close to linear at 13.5 %).
+        for (name, f) in [
+            (
+                "uncalibrated",
+                &(|o: &Outcome| o.change_uncalibrated()) as &dyn Fn(&Outcome) -> f64,
+            ),
+            ("calibrated", &|o: &Outcome| {
+                o.calibrated / o.nominal_calibrated - 1.0
+            }),
+        ] {
+            let rows: Vec<([f64; 5], f64)> = v
+                .iter()
+                .map(|(_, o)| {
+                    let p = &o.perturbation;
+                    ([1.0, p.cl - 1.0, p.cd - 1.0, p.thrust - 1.0, p.mass - 1.0], f(o))
+                })
+                .collect();
+            let (b, r2) = least_squares_5(&rows);
+            println!(
+                "{surface:>8}: {name:>12} change = {:+.4} {:+.4} dCL {:+.4} dCD {:+.4} dT {:+.4} dm (R^2 {:.3}): per 27 % each {:.2} / {:.2} / {:.2} / {:.2} %",
+                b[0], b[1], b[2], b[3], b[4], r2,
+                27.0 * b[1].abs(), 27.0 * b[2].abs(), 27.0 * b[3].abs(), 27.0 * b[4].abs()
+            );
+        }
         let nominal_mean = v.iter().map(|(_, o)| o.nominal).sum::<f64>() / v.len() as f64;
         println!(
             "{surface:>8}: mean braking mu {nominal_mean:.4} (correct file) | change with the perturbed file: uncalibrated worst {:.2} % rms {:.2} % mean {:+.2} % | calibrated worst {:.2} % rms {:.2} % mean {:+.2} % | correct file, calibration changes it by at most {:.3} %",
             100.0 * wu, 100.0 * ru, 100.0 * mu, 100.0 * wc, 100.0 * rc, 100.0 * mc, 100.0 * wn
         );
     }
+}
+
+/// Ordinary least squares of `y` on five regressors (normal equations,
+/// Gaussian elimination with partial pivoting) and the R^2.
+fn least_squares_5(rows: &[([f64; 5], f64)]) -> ([f64; 5], f64) {
+    let mut a = [[0.0f64; 6]; 5];
+    for (x, y) in rows {
+        for i in 0..5 {
+            for j in 0..5 {
+                a[i][j] += x[i] * x[j];
+            }
+            a[i][5] += x[i] * y;
+        }
+    }
+    for c in 0..5 {
+        let p = (c..5)
+            .max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))
+            .unwrap();
+        a.swap(c, p);
+        for r in 0..5 {
+            if r != c {
+                let k = a[r][c] / a[c][c];
+                for j in c..6 {
+                    a[r][j] -= k * a[c][j];
+                }
+            }
+        }
+    }
+    let b: [f64; 5] = std::array::from_fn(|i| a[i][5] / a[i][i]);
+    let mean = rows.iter().map(|r| r.1).sum::<f64>() / rows.len() as f64;
+    let (mut ss_res, mut ss_tot) = (0.0, 0.0);
+    for (x, y) in rows {
+        let fit: f64 = (0..5).map(|i| b[i] * x[i]).sum();
+        ss_res += (y - fit).powi(2);
+        ss_tot += (y - mean).powi(2);
+    }
+    (b, 1.0 - ss_res / ss_tot)
 }

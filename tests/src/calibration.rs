@@ -36,10 +36,13 @@ impl Perturbation {
     };
 
     pub fn aircraft(&self, ac: &Aircraft) -> Aircraft {
+        // Every CD term times cd: the spoiler increment follows the drag
+        // scale when `ground_drag_scale` is 1 (its scale is additive,
+        // `drag_scale + ground_drag_scale - 1`; setting it to cd as well
+        // scaled the spoiler drag by 2 cd - 1).
         let mut a = FactorSet {
             lift_scale: self.cl,
             drag_scale: self.cd,
-            ground_drag_scale: self.cd,
             ..FactorSet::default()
         }
         .apply_to_aircraft(ac);
@@ -231,15 +234,25 @@ impl Outcome {
 /// Estimate `r` with the correct and the perturbed file, with and without
 /// calibration (`r` run with its truth kept, as [`approach_landing`] does).
 pub fn evaluate(sc: &Scenario, opts: &RunOptions, r: &LandingResult, p: Perturbation) -> Outcome {
+    evaluate_with(sc, opts, r, p, &CalibrationConfig::default())
+}
+
+/// [`evaluate`] with the calibration's settings.
+pub fn evaluate_with(
+    sc: &Scenario,
+    opts: &RunOptions,
+    r: &LandingResult,
+    p: Perturbation,
+    cal: &CalibrationConfig,
+) -> Outcome {
     let ac = Aircraft::default_bizjet();
     let cfg = estimator_config(&ac, sc, opts).expect("config");
     let samples: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();
-    let cal = CalibrationConfig::default();
     let nominal = estimate_offline(ac.clone(), cfg.clone(), &samples).expect("estimate");
-    let (_, _, nominal_cal) = estimate_calibrated(&ac, &cfg, &samples, &cal).expect("calibrate");
+    let (_, _, nominal_cal) = estimate_calibrated(&ac, &cfg, &samples, cal).expect("calibrate");
     let pac = p.aircraft(&ac);
     let ps = p.samples(&samples);
-    let (calibration, prior, calibrated) = estimate_calibrated(&pac, &cfg, &ps, &cal).expect("calibrate");
+    let (calibration, prior, calibrated) = estimate_calibrated(&pac, &cfg, &ps, cal).expect("calibrate");
     let perturbed_mean = braking_mean_sigma(r, &prior);
     let calibrated_mean = braking_mean_sigma(r, &calibrated);
     Outcome {

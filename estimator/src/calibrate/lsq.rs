@@ -392,9 +392,30 @@ pub struct Stats {
     kind_aa: [[[f64; NP]; NG]; 3],
     /// Frames (kept by the caller: a frame may give several rows).
     pub frames: usize,
+    /// The configuration coupling: per [`AIRBORNE_KINDS`] entry, the
+    /// information `1 / sigma^2` of the pseudo-observation "the ground
+    /// roll's factor equals the approach's" (0: the two configurations are
+    /// independent). Enters the normal matrix like a row of known weight
+    /// ([`Stats::set_coupling`]).
+    pub coupling: [f64; AIRBORNE_KINDS.len()],
 }
 
 impl Stats {
+    /// Couple each ground-roll factor of [`AIRBORNE_KINDS`] to the
+    /// approach's: `sigma[p]` is the one-sigma difference between the two
+    /// configurations' factors (a fraction for the scales, Cm for the
+    /// trim); infinite or NaN leaves the pair independent, 0 is not
+    /// allowed (it would make the two one parameter: floored at 1e-6).
+    pub fn set_coupling(&mut self, sigma: &[f64; AIRBORNE_KINDS.len()]) {
+        self.coupling = sigma.map(|s| {
+            if s.is_finite() {
+                1.0 / (s.max(1e-6) * s.max(1e-6))
+            } else {
+                0.0
+            }
+        });
+    }
+
     /// Add one row (see [`Row`]).
     pub fn add(&mut self, group: usize, kind: SegmentKind, frame: u64, r0: f64, a: &[f64; NP], rr_sens: f64) {
         let mut e = [0.0; NE];
@@ -615,6 +636,23 @@ fn normal(st: &Stats, w: &[f64; NG], d: &[f64; NE]) -> ([[f64; NE]; NE], [f64; N
             }
             b[i] -= wg * (gs.sa0[i] + ad);
         }
+    }
+    // The configuration coupling: the pseudo-observation theta_ground -
+    // theta_approach = 0 with information c, at the a priori values (both
+    // identities), so its residual at the offsets is the offsets'
+    // difference.
+    for (p, &c) in st.coupling.iter().enumerate() {
+        if c == 0.0 {
+            continue;
+        }
+        let (g, a) = (ground_index(AIRBORNE_KINDS[p]), NF + p);
+        nm[g][g] += c;
+        nm[a][a] += c;
+        nm[g][a] -= c;
+        nm[a][g] -= c;
+        let r = d[g] - d[a];
+        b[g] -= c * r;
+        b[a] += c * r;
     }
     (nm, b)
 }
@@ -862,8 +900,20 @@ pub fn fit_stats(
 ) -> StatsFit {
     let rows = st.rows();
     let mut state = [State::Free; NP];
+    // A parameter coupled to its other configuration's is seen through it.
+    let coupled_amax = |j: usize| {
+        let p = if j < NF {
+            AIRBORNE_KINDS.iter().position(|k| ground_index(*k) == j)
+        } else {
+            Some(j - NF)
+        };
+        match p {
+            Some(p) if st.coupling[p] > 0.0 => st.amax(ground_index(AIRBORNE_KINDS[p])).max(st.amax(NF + p)),
+            _ => st.amax(j),
+        }
+    };
     for (j, s) in state.iter_mut().enumerate() {
-        if st.amax(j) < 1e-9 * weight_n {
+        if coupled_amax(j) < 1e-9 * weight_n {
             *s = State::Prior(if rows == 0.0 {
                 FactorReason::NoSegment
             } else {
@@ -1059,8 +1109,10 @@ pub fn fit(
     chord_m: f64,
     limits: &CalibrationLimits,
     prior_sigma: &[f64; NP],
+    coupling_sigma: &[f64; AIRBORNE_KINDS.len()],
 ) -> Fit {
     let mut st = Stats::default();
+    st.set_coupling(coupling_sigma);
     for r in rows {
         st.add(r.group, r.kind, r.frame as u64, r.r0, &r.a, r.rr_sens);
     }
@@ -1169,7 +1221,15 @@ mod tests {
             let noise = 20.0 * (k as f64 * 2.39996).sin();
             rows.push(row(0, k, a, &t, noise));
         }
-        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default(), &PRIOR);
+        let f = fit(
+            &rows,
+            &[],
+            60_000.0,
+            2.0,
+            &CalibrationLimits::default(),
+            &PRIOR,
+            &UNCOUPLED,
+        );
         for j in [0, 1] {
             let r = &f.factors[j];
             assert_eq!(r.status, FactorStatus::Identified, "{}", r.name);
@@ -1183,6 +1243,64 @@ mod tests {
         }
         // Factors with no term keep their prior, with that reason.
         assert_eq!(f.factors[3].reason.as_deref(), Some(ZERO_TERM));
+    }
+
+    const UNCOUPLED: [f64; AIRBORNE_KINDS.len()] = [f64::INFINITY; AIRBORNE_KINDS.len()];
+
+    /// Approach rows that see only the approach's lift (parameter NF): the
+    /// ground roll's lift (parameter 0) has no row of its own. Uncoupled it
+    /// keeps its prior; coupled with a configuration sigma it follows the
+    /// approach's as far as the two priors and the coupling say (the
+    /// Gaussian product: (1 + x) with x = 0.1 / (1 + (sc^2 + sa^2) / sp^2)),
+    /// and with sigma 0 it is the approach's.
+    #[test]
+    fn the_configuration_coupling_carries_the_approach_to_the_ground_roll() {
+        let mut t: [f64; NP] = std::array::from_fn(|j| param_kind(j).identity());
+        t[NF] = 1.1;
+        let rows: Vec<Row> = (0..400)
+            .map(|k| {
+                let mut a = [0.0; NP];
+                a[NF] = 1000.0 * (1.0 + (k % 5) as f64);
+                row(0, k, a, &t, 20.0 * (k as f64 * 2.39996).sin())
+            })
+            .collect();
+        let fit_with = |sc: f64| {
+            let mut c = UNCOUPLED;
+            c[0] = sc;
+            fit(
+                &rows,
+                &[],
+                60_000.0,
+                2.0,
+                &CalibrationLimits::default(),
+                &PRIOR,
+                &c,
+            )
+        };
+        let free = fit_with(f64::INFINITY);
+        assert_eq!(free.factors[0].status, FactorStatus::PriorKept);
+        assert_eq!(free.factors[0].value, 1.0);
+        let approach = &free.factors[NF];
+        assert!((approach.value - 1.1).abs() < 0.002, "{}", approach.value);
+        let sp = PRIOR[0];
+        let sa = approach.sigma.unwrap();
+        for sc in [0.0, 0.02, 0.05] {
+            let f = fit_with(sc);
+            let expect = 1.0 + (approach.value - 1.0) / (1.0 + (sc * sc + sa * sa) / (sp * sp));
+            let g = &f.factors[0];
+            assert!(
+                (g.value - expect).abs() < 2e-3,
+                "sigma {sc}: {} against {expect}",
+                g.value
+            );
+            // Its posterior sigma: the prior and the coupled approach combined.
+            let s = 1.0 / (1.0 / (sp * sp) + 1.0 / (sc * sc + sa * sa)).sqrt();
+            assert!(
+                (g.sigma.unwrap() - s).abs() < 0.1 * s,
+                "sigma {sc}: {:?} against {s}",
+                g.sigma
+            );
+        }
     }
 
     const PRIOR: [f64; NP] = [
@@ -1199,7 +1317,15 @@ mod tests {
             a[3] = -(800.0 + (k % 7) as f64) * 0.999; // thrust: nearly opposite to drag
             rows.push(row(0, k, a, &t, 0.0));
         }
-        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default(), &PRIOR);
+        let f = fit(
+            &rows,
+            &[],
+            60_000.0,
+            2.0,
+            &CalibrationLimits::default(),
+            &PRIOR,
+            &UNCOUPLED,
+        );
         // Only drag - thrust is determined (-0.1). The thrust's prior is
         // the tighter: the data do not narrow it, so it is kept, named with
         // the factor it cannot be told from, and the drag takes the
@@ -1225,7 +1351,15 @@ mod tests {
                 row(0, k, a, &t, 20.0 * (k as f64 * 2.39996).sin())
             })
             .collect();
-        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default(), &PRIOR);
+        let f = fit(
+            &rows,
+            &[],
+            60_000.0,
+            2.0,
+            &CalibrationLimits::default(),
+            &PRIOR,
+            &UNCOUPLED,
+        );
         assert_eq!(f.factors[0].status, FactorStatus::Identified);
         assert_eq!(f.factors[7].status, FactorStatus::PriorKept);
         assert_eq!(f.factors[7].value, 0.0);
@@ -1243,7 +1377,15 @@ mod tests {
         // (A file that declares its drag to +-50 %: the data dominate.)
         let mut wide = PRIOR;
         wide[1] = 0.5;
-        let f = fit(&rows, &[], 60_000.0, 2.0, &CalibrationLimits::default(), &wide);
+        let f = fit(
+            &rows,
+            &[],
+            60_000.0,
+            2.0,
+            &CalibrationLimits::default(),
+            &wide,
+            &UNCOUPLED,
+        );
         assert_eq!(f.factors[1].status, FactorStatus::AtBound);
         assert_eq!(f.factors[1].value, 2.0);
     }

@@ -19,15 +19,17 @@
 //! The full posterior covariance goes into `mu_sigma` and `mu_braking_sigma`
 //! ([`estimate_calibrated`]).
 //!
-//! The factors are per configuration: what the ground roll uses
-//! ([`Calibration::factors`]) comes from the free roll and the standing
-//! segments (the ground configuration's drag against the idle thrust, the
-//! accelerometer biases shared with the approach); the approach's own lift,
+//! The factors are per configuration, coupled: the approach's own lift,
 //! drag, thrust and trim ([`Calibration::airborne_factors`]) are fitted on
-//! the airborne rows and reported, not applied: on the simulator's approach
-//! landings they moved the braking mu away from the truth when applied to
-//! the ground roll. The free roll's reference, the file's rolling
-//! resistance, is a nuisance estimated with the factors.
+//! the airborne rows; the ground roll's ([`Calibration::factors`]) on the
+//! free roll and standing segments, and tied to the approach's by a
+//! pseudo-observation "equal, give or take the configuration sigma"
+//! ([`CalibrationConfig::configuration_sigma`]), so the approach informs
+//! the ground roll as far as a file's error carries over between
+//! configurations. The spoiler drag increment (ground only) has its own
+//! factor. The free roll's reference, the file's rolling resistance, is a
+//! nuisance estimated with the factors. Airborne frames need a height
+//! above the runway ([`height`]).
 //!
 //! The columns of the linear model are formed by running the estimator
 //! itself ([`crate::estimate_offline`]) with each factor stepped: no second
@@ -35,6 +37,7 @@
 //! estimator is untouched.
 
 pub mod factors;
+pub mod height;
 pub mod lsq;
 pub mod online;
 pub mod segments;
@@ -83,7 +86,31 @@ pub struct CalibrationConfig {
     /// comparison: on the simulator's approach landings the approach's
     /// scales moved the braking mu away from the truth.
     pub airborne_to_ground: bool,
+    /// The configuration coupling ([`lsq::Stats::set_coupling`]): one sigma
+    /// of the difference between the ground roll's and the approach's
+    /// lift scale, drag scale, thrust scale and pitch trim
+    /// ([`lsq::AIRBORNE_KINDS`] order). Infinite: independent
+    /// configurations (the approach's factors reported only); 0 is
+    /// [`CalibrationConfig::airborne_to_ground`]. Default
+    /// [`DEFAULT_CONFIGURATION_SIGMA`].
+    pub configuration_sigma: [f64; lsq::AIRBORNE_KINDS.len()],
 }
+
+/// How far a file's error may differ between the approach and the ground
+/// configuration, one sigma: lift 5 %, drag 2 %, thrust 2 %, pitch trim
+/// 0.008 in Cm. The lift and drag scales multiply the terms both
+/// configurations share (cl0, flap, alpha; cd0, gear, flap, induced); the
+/// ground-only terms have their own factor (the spoiler drag,
+/// `ground_drag_scale`) or are not fitted (the ground effect, the spoiler
+/// lift): their error is the difference. Measured on the shipped file
+/// against the simulator's own aerodynamics, with the truth's inputs
+/// (`cargo run --release -p integration-tests --example aero_probe`): file
+/// over truth, approach and free roll, lift 1.022 and 0.944, drag 0.976
+/// and 0.954. The lift's 8 % difference is wider than 5 %, and the ground
+/// lift moves mu little (a small part of the load at braking speeds); the
+/// thrust is the same engine in both. A judgment with one
+/// measurement behind it, not a fit: docs/estimator.md, "Self-calibration".
+pub const DEFAULT_CONFIGURATION_SIGMA: [f64; lsq::AIRBORNE_KINDS.len()] = [0.05, 0.02, 0.02, 0.008];
 
 impl Default for CalibrationConfig {
     fn default() -> Self {
@@ -94,6 +121,7 @@ impl Default for CalibrationConfig {
             use_airborne: true,
             pitch_trim_prior_sigma: 0.02,
             airborne_to_ground: false,
+            configuration_sigma: DEFAULT_CONFIGURATION_SIGMA,
         }
     }
 }
@@ -217,19 +245,28 @@ pub fn calibrate(
     samples: &[FdrSample],
     cal: &CalibrationConfig,
 ) -> Result<(Calibration, Vec<Estimate>), ConfigError> {
+    let mut notes = Vec::new();
+    let filled = height::airborne_heights(samples, aircraft.aero_height_on_ground_m());
+    let samples = match &filled {
+        Some((s, fill)) => {
+            notes.push(height_note(fill));
+            s.as_slice()
+        }
+        None => samples,
+    };
     let prior = estimate_offline(aircraft.clone(), config.clone(), samples)?;
     let rr_mean = {
         let r = rolling_coefficients(aircraft, 0.0);
         (r[0] + r[1] + r[2]) / 3.0
     };
     let mut segments = find_segments(config, samples, &prior, rr_mean);
-    let mut notes = Vec::new();
-    if !cal.use_airborne && segments.iter().any(|s| s.kind == SegmentKind::Airborne) {
+    let dropped_airborne = !cal.use_airborne && segments.iter().any(|s| s.kind == SegmentKind::Airborne);
+    if dropped_airborne {
         segments.retain(|s| s.kind != SegmentKind::Airborne);
         notes.push("airborne segments not used: the angle of attack is not recorded (derived from pitch, valid on the ground only)".to_string());
     }
     let mut rows = Vec::new();
-    if notes.is_empty() && segments.iter().all(|s| s.kind != SegmentKind::Airborne) {
+    if !dropped_airborne && segments.iter().all(|s| s.kind != SegmentKind::Airborne) {
         notes.push(if samples.iter().all(|s| s.on_ground.is_none()) {
             "no airborne segment: the recording has no air/ground discrete".to_string()
         } else {
@@ -334,6 +371,11 @@ pub fn calibrate(
         aircraft.geometry.mean_chord_m,
         &cal.limits,
         &prior_sigma,
+        &if cal.airborne_to_ground {
+            [f64::INFINITY; lsq::AIRBORNE_KINDS.len()]
+        } else {
+            cal.configuration_sigma
+        },
     );
     let has_air = segments.iter().any(|s| s.kind == SegmentKind::Airborne);
     let mut airborne_factors = fit.factors.split_off(lsq::NF);
@@ -375,9 +417,20 @@ pub fn calibrate(
                 && f.status == FactorStatus::PriorKept
             {
                 let air = lsq::airborne_index(f.kind).and_then(|p| airborne_factors.get(p - lsq::NF));
+                let coupling = lsq::AIRBORNE_KINDS
+                    .iter()
+                    .position(|k| *k == f.kind)
+                    .map_or(f64::INFINITY, |p| cal.configuration_sigma[p]);
                 let told = match air {
+                    Some(a) if a.status != FactorStatus::PriorKept && coupling.is_finite() => format!(
+                        "; coupled to the approach's {} {:.4} +- {:.4} with a configuration sigma of {coupling}, which does not narrow it below {} of its prior",
+                        a.name,
+                        a.value,
+                        a.sigma.unwrap_or(f64::NAN),
+                        cal.limits.max_posterior_prior_ratio
+                    ),
                     Some(a) if a.status != FactorStatus::PriorKept => format!(
-                        "; the approach's {} {:.4} +- {:.4} holds in the approach configuration only (flap, approach alpha, out of ground effect) and is not applied",
+                        "; the approach's {} {:.4} +- {:.4} is not applied (configurations uncoupled)",
                         a.name,
                         a.value,
                         a.sigma.unwrap_or(f64::NAN)
@@ -452,6 +505,24 @@ pub fn calibrate(
     ))
 }
 
+/// The calibration's note on the airborne frames' heights.
+fn height_note(fill: &height::HeightFill) -> String {
+    let refs: Vec<String> = fill.references_m.iter().map(|p| format!("{p:.1} m")).collect();
+    let mut n = format!(
+        "airborne frames without a recorded height above the runway: {} got one from the pressure altitude above the on-ground pressure altitude next to them ({}), for the ground effect",
+        fill.derived_frames,
+        if refs.is_empty() { "none found".to_string() } else { refs.join(", ") }
+    );
+    if fill.missing_frames > 0 {
+        n.push_str(&format!(
+            "; {} have no on-ground frame within {} s and are not used",
+            fill.missing_frames,
+            height::REFERENCE_WINDOW_S
+        ));
+    }
+    n
+}
+
 /// The prior one sigma of every factor, from the aircraft file's declared
 /// uncertainty (the spoiler drag increment as uncertain as the drag; both
 /// thrust directions as the recorded thrust), floored at 1e-9 so a file
@@ -495,6 +566,10 @@ pub fn estimate_calibrated(
     cal: &CalibrationConfig,
 ) -> Result<(Calibration, Vec<Estimate>, Vec<Estimate>), ConfigError> {
     let (c, prior) = calibrate(aircraft, config, samples, cal)?;
+    // The same airborne heights as the calibration's (the ground roll's
+    // frames are unchanged by them).
+    let filled = height::airborne_heights(samples, aircraft.aero_height_on_ground_m());
+    let samples = filled.as_ref().map_or(samples, |(s, _)| s.as_slice());
     if !c.any_identified() {
         let same = prior.clone();
         return Ok((c, prior, same));

@@ -87,6 +87,9 @@ pub struct OnlineConfig {
     /// offline rule factor by factor: the fit then equals the offline
     /// `calibrate` on the same frames.
     pub ground_combination: bool,
+    /// The configuration coupling, as offline
+    /// ([`CalibrationConfig::configuration_sigma`]).
+    pub configuration_sigma: [f64; lsq::AIRBORNE_KINDS.len()],
 }
 
 impl Default for OnlineConfig {
@@ -98,6 +101,7 @@ impl Default for OnlineConfig {
             use_airborne: c.use_airborne,
             limits: c.limits,
             ground_combination: true,
+            configuration_sigma: c.configuration_sigma,
         }
     }
 }
@@ -110,6 +114,7 @@ impl OnlineConfig {
             pitch_trim_prior_sigma: self.pitch_trim_prior_sigma,
             use_airborne: self.use_airborne,
             limits: self.limits.clone(),
+            configuration_sigma: self.configuration_sigma,
             ..CalibrationConfig::default()
         }
     }
@@ -403,6 +408,8 @@ impl OnlineCalibrator {
         let rr = [&g.nose, &g.left, &g.right]
             .map(|l| (l.tyre.rolling_resistance, l.tyre.rolling_resistance_per_mps));
         let prior_sigma = super::prior_sigmas(&aircraft, &online.calibration_config());
+        let mut stats: Box<Stats> = Box::default();
+        stats.set_coupling(&online.configuration_sigma);
         let mut c = Self {
             inputs: VecDeque::with_capacity(delay + 2),
             ring: VecDeque::with_capacity(window / 2 + 3),
@@ -418,7 +425,7 @@ impl OnlineCalibrator {
             frame: 0,
             run: None,
             tentative: Box::default(),
-            stats: Box::default(),
+            stats,
             approach_frames: 0,
             free_frames: 0,
             evidence_seen: false,

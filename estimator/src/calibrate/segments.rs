@@ -1,7 +1,9 @@
 //! Where the tyre forces are known: segment detection from the frames.
 //!
-//! - **Airborne**: the air/ground discrete says air (all gear unloaded) and
-//!   the airspeed is above [`MIN_AIRBORNE_TAS_MPS`]: the tyre wrench is zero.
+//! - **Airborne**: the air/ground discrete says air (all gear unloaded), the
+//!   airspeed is above [`MIN_AIRBORNE_TAS_MPS`] and the height above the
+//!   runway is known (recorded, or from the pressure altitude:
+//!   [`super::height`]): the tyre wrench is zero.
 //! - **Free roll**: on the ground (air/ground discrete, and the estimator's
 //!   quasi-static total load above its gate) and no braking: the
 //!   longitudinal tyre force is the rolling resistance of the gear that
@@ -111,9 +113,15 @@ pub(crate) fn loaded(s: &FdrSample, e: &Estimate) -> bool {
     s.on_ground != Some(false) && e.status & (status::LOW_TOTAL_LOAD | status::AIRBORNE) == 0
 }
 
-/// An airborne calibration frame: the tyre wrench is zero.
+/// An airborne calibration frame: the tyre wrench is zero. It needs a
+/// height above the runway (recorded, or derived from the pressure altitude
+/// by [`super::height`]): without one the estimator evaluates the
+/// aerodynamics in the on-ground ground effect.
 pub(crate) fn airborne_frame(s: &FdrSample, e: &Estimate) -> bool {
-    usable(e) && s.on_ground == Some(false) && s.true_airspeed_mps > MIN_AIRBORNE_TAS_MPS
+    usable(e)
+        && s.on_ground == Some(false)
+        && s.true_airspeed_mps > MIN_AIRBORNE_TAS_MPS
+        && s.height_above_runway_m.is_some_and(f64::is_finite)
 }
 
 /// A free-roll frame before the deceleration rule: loaded, rolling, no
