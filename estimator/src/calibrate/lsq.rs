@@ -641,8 +641,11 @@ fn normal(st: &Stats, w: &[f64; NG], d: &[f64; NE]) -> ([[f64; NE]; NE], [f64; N
     // theta_approach = 0 with information c, at the a priori values (both
     // identities), so its residual at the offsets is the offsets'
     // difference.
+    // Only where the approach has rows: without them the approach's factor
+    // is its prior, the same file's, and the coupling would count that
+    // prior twice (a ground factor "identified" by nothing).
     for (p, &c) in st.coupling.iter().enumerate() {
-        if c == 0.0 {
+        if c == 0.0 || st.amax(NF + p) == 0.0 {
             continue;
         }
         let (g, a) = (ground_index(AIRBORNE_KINDS[p]), NF + p);
