@@ -13,6 +13,7 @@
 //! - [`equilibrium`]: the reduced six-unknown solve.
 //! - [`estimator`]: the per-sample step and the offline variant.
 //! - [`frames`]: frame-typed vectors (body, NED, runway, wind).
+//! - [`held`]: offline reconstruction of slow parameters a frame-based recording holds.
 //! - [`thrust`]: net thrust from recorded N1 or EPR when the aircraft file has an engine model.
 //! - Products: [`friction_limited`] (was the braking limited by the runway?) and
 //!   [`rcam`] (runway condition code and braking-action term from a braking coefficient).
@@ -26,6 +27,7 @@ pub mod estimator;
 pub mod filter;
 pub mod frames;
 pub mod friction_limited;
+pub mod held;
 pub mod rcam;
 pub mod sample;
 pub mod thrust;

@@ -359,8 +359,25 @@ pub fn estimate_recording(
         ref samples,
         ..
     } = asm;
-    let n = samples.len();
     let mut assumptions = asm.assumptions.clone();
+    // A frame-based recording that repeats a slow parameter's last sample
+    // in every frame (a zero-order hold) lags by half its interval: undone
+    // here (estimator::held). Channels the assembly interpolated on their
+    // own time stamps change every frame and are untouched.
+    let (unheld, held) = estimator::held::reconstruct_held(samples);
+    let samples = &unheld;
+    let restored: Vec<String> = held
+        .iter()
+        .filter(|c| c.frames_changed > 0)
+        .map(|c| format!("{} (every {} frames)", c.name, c.interval_frames))
+        .collect();
+    if !restored.is_empty() {
+        assumptions.push(format!(
+            "held slow parameters interpolated between their samples (a zero-order hold lags by half an interval): {}",
+            restored.join(", ")
+        ));
+    }
+    let n = samples.len();
     let gs: Vec<f64> = samples.iter().map(|s| s.ground_speed_mps).collect();
     let times: Vec<f64> = samples.iter().map(|s| s.time_s).collect();
     let found = events::find(&times, &asm.main_on_ground, &gs);

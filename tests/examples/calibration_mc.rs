@@ -12,11 +12,12 @@
 //! `cargo run --release -p integration-tests --example calibration_mc -- --runs 200`
 //! (options: `--surfaces dry,wet,snow-ice`, `--bound 0.27`, `--seed 9`,
 //! `--threads 2`, `--free-roll S` touchdown to braking, default 4 s,
-//! `--transfer`: the approach's scales applied to the ground roll).
+//! `--transfer`: the approach's scales applied to the ground roll,
+//! `--spoiler`: the spoiler drag increment's own error drawn as well).
 
 use estimator::calibrate::CalibrationConfig;
 use integration_tests::calibration::{
-    approach_landing_with_free_roll, draw_perturbation, evaluate_with, Outcome,
+    approach_landing_with_free_roll, draw_perturbation_with, evaluate_with, Outcome,
 };
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -40,6 +41,9 @@ fn main() {
     let surfaces: String = arg(&args, "--surfaces", "dry,wet,snow-ice".to_string());
     // Touchdown to braking (s); 0 keeps the approach default (4 s).
     let free_roll_s: f64 = arg(&args, "--free-roll", 0.0);
+    // The spoiler drag increment's own error drawn too (the file declares
+    // it: ground_drag_scale's prior).
+    let spoiler_independent = args.iter().any(|a| a == "--spoiler");
     // The approach's lift, drag, thrust and trim applied to the ground roll.
     let cal = CalibrationConfig {
         airborne_to_ground: args.iter().any(|a| a == "--transfer"),
@@ -63,7 +67,7 @@ fn main() {
                         true,
                         (free_roll_s > 0.0).then_some(free_roll_s),
                     );
-                    let p = draw_perturbation(run_seed ^ 0x5eed, bound);
+                    let p = draw_perturbation_with(run_seed ^ 0x5eed, bound, spoiler_independent);
                     let o = evaluate_with(&sc, &opts, &r, p, &cal);
                     out.lock().unwrap().push((i, o));
                 });
@@ -202,39 +206,15 @@ fn main() {
     }
 }
 
-/// Ordinary least squares of `y` on five regressors (normal equations,
-/// Gaussian elimination with partial pivoting) and the R^2.
+/// Ordinary least squares of `y` on five regressors (nalgebra's SVD) and
+/// the R^2.
 fn least_squares_5(rows: &[([f64; 5], f64)]) -> ([f64; 5], f64) {
-    let mut a = [[0.0f64; 6]; 5];
-    for (x, y) in rows {
-        for i in 0..5 {
-            for j in 0..5 {
-                a[i][j] += x[i] * x[j];
-            }
-            a[i][5] += x[i] * y;
-        }
-    }
-    for c in 0..5 {
-        let p = (c..5)
-            .max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))
-            .unwrap();
-        a.swap(c, p);
-        for r in 0..5 {
-            if r != c {
-                let k = a[r][c] / a[c][c];
-                for j in c..6 {
-                    a[r][j] -= k * a[c][j];
-                }
-            }
-        }
-    }
-    let b: [f64; 5] = std::array::from_fn(|i| a[i][5] / a[i][i]);
-    let mean = rows.iter().map(|r| r.1).sum::<f64>() / rows.len() as f64;
-    let (mut ss_res, mut ss_tot) = (0.0, 0.0);
-    for (x, y) in rows {
-        let fit: f64 = (0..5).map(|i| b[i] * x[i]).sum();
-        ss_res += (y - fit).powi(2);
-        ss_tot += (y - mean).powi(2);
-    }
-    (b, 1.0 - ss_res / ss_tot)
+    let x = nalgebra::DMatrix::from_fn(rows.len(), 5, |i, j| rows[i].0[j]);
+    let y = nalgebra::DVector::from_iterator(rows.len(), rows.iter().map(|r| r.1));
+    let b = x.clone().svd(true, true).solve(&y, 1e-12).expect("least squares");
+    let fit = &x * &b;
+    let mean = y.mean();
+    let ss_res = (&y - fit).norm_squared();
+    let ss_tot = y.iter().map(|v| (v - mean).powi(2)).sum::<f64>();
+    (std::array::from_fn(|i| b[i]), 1.0 - ss_res / ss_tot)
 }

@@ -26,6 +26,9 @@ fn main() {
     println!("surface seed | truth main-tyre mu | uncalibrated (error) | calibrated (error) | change");
     for surface in ["dry", "wet", "snow-ice"] {
         let (mut eu, mut ec, mut wu, mut wc, mut wch) = (0.0, 0.0, 0.0f64, 0.0f64, 0.0f64);
+        // The correct file's declared uncertainty against a truth that is
+        // not its own model: runs within 1 and 2 reported sigmas.
+        let mut cover = [[0usize; 2]; 2];
         for seed in 1..=seeds {
             let (sc, opts, r) = approach_landing_with_truth(surface, seed);
             let c = compare_with_truth(&sc, &opts, &r, &cal);
@@ -46,7 +49,21 @@ fn main() {
             wu = wu.max(c.uncalibrated_error().abs());
             wc = wc.max(c.calibrated_error().abs());
             wch = wch.max(c.change().abs());
+            for (i, (m, sg)) in [
+                (c.uncalibrated, c.uncalibrated_sigma),
+                (c.calibrated, c.calibrated_sigma),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                cover[i][0] += usize::from((m - c.truth).abs() <= sg);
+                cover[i][1] += usize::from((m - c.truth).abs() <= 2.0 * sg);
+            }
         }
+        println!(
+            "{surface}: the correct file's sigma against the truth: within 1 / 2 sigma uncalibrated {} / {}, calibrated {} / {} of {seeds}",
+            cover[0][0], cover[0][1], cover[1][0], cover[1][1]
+        );
         println!(
             "{surface}: error against the truth, mean / worst: uncalibrated {:+.2} / {:.2} %, calibrated {:+.2} / {:.2} %; calibration changes the correct file by at most {:.3} %",
             100.0 * eu,

@@ -19,6 +19,10 @@ pub struct Perturbation {
     pub cd: f64,
     pub thrust: f64,
     pub mass: f64,
+    /// The spoiler drag increment's own error on top of `cd` (1: it
+    /// follows the drag scale): the error the file's `[uncertainty]`
+    /// declares for it (`ground_drag_scale`'s prior is the drag fraction).
+    pub spoiler: f64,
 }
 
 /// The one-sigma the perturbed file declares for its lift, drag, thrust and
@@ -33,6 +37,7 @@ impl Perturbation {
         cd: 1.0,
         thrust: 1.0,
         mass: 1.0,
+        spoiler: 1.0,
     };
 
     pub fn aircraft(&self, ac: &Aircraft) -> Aircraft {
@@ -43,6 +48,7 @@ impl Perturbation {
         let mut a = FactorSet {
             lift_scale: self.cl,
             drag_scale: self.cd,
+            ground_drag_scale: self.spoiler,
             ..FactorSet::default()
         }
         .apply_to_aircraft(ac);
@@ -106,6 +112,12 @@ fn landing(
     fdr.noise = noise;
     fdr.quantise = noise;
     fdr.bias = noise;
+    if let Ok(v) = std::env::var("PROBE_INTERVAL_S") {
+        let dt: f64 = v.parse().expect("PROBE_INTERVAL_S");
+        for p in fdr.params_mut() {
+            p.interval_s = p.interval_s.min(dt);
+        }
+    }
     let (wind_seed, fdr_seed) = runway_friction_sim::batch::run_seeds(seed, 0);
     fdr.seed = fdr_seed;
     let opts = RunOptions {
@@ -122,6 +134,12 @@ fn landing(
 /// for [`truth_main_tyre_mu`].
 pub fn approach_landing_with_truth(surface: &str, seed: u64) -> (Scenario, RunOptions, LandingResult) {
     landing(surface, seed, true, None, true)
+}
+
+/// [`approach_landing_with_truth`] with the recorder's noise, quantisation
+/// and bias off (the model's own error, alone).
+pub fn approach_landing_exact_with_truth(surface: &str, seed: u64) -> (Scenario, RunOptions, LandingResult) {
+    landing(surface, seed, false, None, true)
 }
 
 /// The truth's own main-gear tyre coefficient over full braking: the mains'
@@ -141,6 +159,9 @@ pub struct TruthComparison {
     pub truth: f64,
     pub uncalibrated: f64,
     pub calibrated: f64,
+    /// The reported sigma of each mean ([`braking_mean`]).
+    pub uncalibrated_sigma: f64,
+    pub calibrated_sigma: f64,
     pub calibration: Calibration,
 }
 
@@ -167,13 +188,15 @@ pub fn compare_with_truth(
 ) -> TruthComparison {
     let ac = Aircraft::default_bizjet();
     let cfg = estimator_config(&ac, sc, opts).expect("config");
-    let samples: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();
+    let samples = offline_samples(r);
     let plain = estimate_offline(ac.clone(), cfg.clone(), &samples).expect("estimate");
     let (calibration, _, calibrated) = estimate_calibrated(&ac, &cfg, &samples, cal).expect("calibrate");
     TruthComparison {
         truth: truth_main_tyre_mu(r),
         uncalibrated: braking_mean(r, &plain).0,
         calibrated: braking_mean(r, &calibrated).0,
+        uncalibrated_sigma: braking_mean(r, &plain).1,
+        calibrated_sigma: braking_mean(r, &calibrated).1,
         calibration,
     }
 }
@@ -247,7 +270,7 @@ pub fn evaluate_with(
 ) -> Outcome {
     let ac = Aircraft::default_bizjet();
     let cfg = estimator_config(&ac, sc, opts).expect("config");
-    let samples: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();
+    let samples = offline_samples(r);
     let nominal = estimate_offline(ac.clone(), cfg.clone(), &samples).expect("estimate");
     let (_, _, nominal_cal) = estimate_calibrated(&ac, &cfg, &samples, cal).expect("calibrate");
     let pac = p.aircraft(&ac);
@@ -284,10 +307,25 @@ pub fn describe(c: &Calibration) -> String {
         .join(", ")
 }
 
+/// The landing's recorder frames as the offline path reads them
+/// (`ingest::estimate_recording`): the slow parameters the frames hold
+/// interpolated between their samples ([`estimator::held`]).
+pub fn offline_samples(r: &LandingResult) -> Vec<FdrSample> {
+    let frames: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();
+    estimator::held::reconstruct_held(&frames).0
+}
+
 /// A draw of the four factors, each `1 + e` with `e` normal (sigma
 /// `bound / 2`) truncated to `[-bound, bound]` (redrawn outside), from a
-/// deterministic stream of `seed`.
+/// deterministic stream of `seed`; the spoiler increment follows the drag.
 pub fn draw_perturbation(seed: u64, bound: f64) -> Perturbation {
+    draw_perturbation_with(seed, bound, false)
+}
+
+/// [`draw_perturbation`], with `spoiler_independent` the spoiler drag
+/// increment's own error drawn as well (the same distribution, after the
+/// four, so the four are the same draws).
+pub fn draw_perturbation_with(seed: u64, bound: f64, spoiler_independent: bool) -> Perturbation {
     let mut state = seed;
     let mut uniform = || {
         state = runway_friction_sim::batch::run_seeds(state, 7).0;
@@ -302,10 +340,12 @@ pub fn draw_perturbation(seed: u64, bound: f64) -> Perturbation {
             return 1.0 + x;
         }
     };
+    let (cl, cd, thrust, mass) = (e(), e(), e(), e());
     Perturbation {
-        cl: e(),
-        cd: e(),
-        thrust: e(),
-        mass: e(),
+        cl,
+        cd,
+        thrust,
+        mass,
+        spoiler: if spoiler_independent { e() } else { 1.0 },
     }
 }

@@ -31,7 +31,9 @@
 //! Debug build: 25 landings from a 400 ft approach, about a second each.
 
 use estimator::calibrate::{FactorKind, FactorStatus, SegmentKind};
-use integration_tests::calibration::{approach_landing, describe, draw_perturbation, evaluate, Perturbation};
+use integration_tests::calibration::{
+    approach_landing, describe, draw_perturbation_with, evaluate, Perturbation,
+};
 
 #[test]
 fn correct_and_perturbed_aircraft_files_on_a_wet_approach_landing() {
@@ -41,6 +43,7 @@ fn correct_and_perturbed_aircraft_files_on_a_wet_approach_landing() {
         cd: 1.2,
         thrust: 0.9,
         mass: 1.05,
+        spoiler: 1.0,
     };
     let o = evaluate(&sc, &opts, &r, p);
     eprintln!("{}", describe(&o.calibration));
@@ -100,7 +103,7 @@ fn small_monte_carlo_of_perturbed_files() {
         for k in 0..8 {
             let seed = 100 + 10 * i as u64 + k;
             let (sc, opts, r) = approach_landing(surface, seed, true);
-            let p = draw_perturbation(seed, 0.27);
+            let p = draw_perturbation_with(seed, 0.27, true);
             let o = evaluate(&sc, &opts, &r, p);
             let cal = o.calibrated / o.nominal_calibrated - 1.0;
             eprintln!(

@@ -28,7 +28,9 @@
 
 use estimator::calibrate::{estimate_calibrated, CalibrationConfig, FactorKind, FactorStatus};
 use estimator::{Aircraft, FdrSample};
-use integration_tests::calibration::{approach_landing_with_truth, compare_with_truth, describe};
+use integration_tests::calibration::{
+    approach_landing_with_truth, compare_with_truth, describe, offline_samples,
+};
 
 #[test]
 fn calibration_with_the_correct_file_does_not_move_the_braking_mu_away_from_the_truth() {
@@ -78,11 +80,9 @@ fn calibration_with_the_correct_file_does_not_move_the_braking_mu_away_from_the_
         // The discrimination: the airborne frames at the on-ground height.
         let ac = Aircraft::default_bizjet();
         let cfg = runway_friction_sim::estimator_config(&ac, &sc, &opts).unwrap();
-        let at_ground: Vec<FdrSample> = r
-            .frames
-            .iter()
-            .map(|f| {
-                let mut s = f.sample;
+        let at_ground: Vec<FdrSample> = offline_samples(&r)
+            .into_iter()
+            .map(|mut s| {
                 if s.on_ground == Some(false) {
                     s.height_above_runway_m = Some(ac.aero_height_on_ground_m());
                 }
