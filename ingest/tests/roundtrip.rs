@@ -58,6 +58,17 @@ fn round_trip(quantise: bool) {
             100.0 * err
         );
     }
+    // The docket's slow channels were interpolated on their own time
+    // stamps: nothing is held, so the held-parameter reconstruction
+    // (estimator::held) leaves the frames as they are and says nothing.
+    assert!(
+        !out.report
+            .assumptions
+            .iter()
+            .any(|a| a.contains("held slow parameters")),
+        "{:?}",
+        out.report.assumptions
+    );
     // Every input is accounted for; the derived ones say so.
     let src = |i: &str| out.report.inputs.iter().find(|s| s.input == i).map(|s| s.source);
     assert_eq!(src("heading_true"), Some("derived"));

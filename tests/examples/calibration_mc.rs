@@ -13,7 +13,8 @@
 //! (options: `--surfaces dry,wet,snow-ice`, `--bound 0.27`, `--seed 9`,
 //! `--threads 2`, `--free-roll S` touchdown to braking, default 4 s,
 //! `--transfer`: the approach's scales applied to the ground roll,
-//! `--spoiler`: the spoiler drag increment's own error drawn as well).
+//! `--spoiler`: the spoiler drag increment's own error drawn as well,
+//! `--uncoupled`: the approach's factors not carried to the ground roll).
 
 use estimator::calibrate::CalibrationConfig;
 use integration_tests::calibration::{
@@ -45,10 +46,14 @@ fn main() {
     // it: ground_drag_scale's prior).
     let spoiler_independent = args.iter().any(|a| a == "--spoiler");
     // The approach's lift, drag, thrust and trim applied to the ground roll.
-    let cal = CalibrationConfig {
+    let mut cal = CalibrationConfig {
         airborne_to_ground: args.iter().any(|a| a == "--transfer"),
         ..CalibrationConfig::default()
     };
+    // The configurations independent: the approach's factors reported only.
+    if args.iter().any(|a| a == "--uncoupled") {
+        cal.configuration_sigma = [f64::INFINITY; 4];
+    }
     println!("{runs} landings per surface from the approach, recorder noise/quantisation/bias on, CL, CD, thrust, mass each 1 + N(0, {:.3}) bounded at +-{bound}", bound / 2.0);
     for surface in surfaces.split(',') {
         let next = AtomicUsize::new(0);
