@@ -181,13 +181,19 @@ fn monte_carlo_writes_one_row_per_run() {
 fn bad_analyze_arguments_are_named() {
     let dir = out_dir("bad");
     let d = dir.to_str().unwrap();
-    // Negative values in the `--flag=-2` form: clap reads a separate "-2"
-    // as a flag and refuses it as "unexpected argument '-2'".
+    // Negative values in both forms: the numeric flags take a separate
+    // "-2" as their value (clap's allow_negative_numbers), so the error is
+    // ours, naming the flag and the value, not clap's "unexpected argument".
     for (args, needle) in [
         (
             vec!["estimation", "--out", d, "--noise-scale=-2"],
             "--noise-scale -2",
         ),
+        (
+            vec!["estimation", "--out", d, "--noise-scale", "-2"],
+            "--noise-scale -2",
+        ),
+        (vec!["monte-carlo", "--out", d, "--sigma", "-1"], "--sigma -1"),
         (vec!["estimation", "--out", d, "--fdr-rate", "0"], "--fdr-rate 0"),
         (vec!["monte-carlo", "--out", d, "--sigma=-1"], "--sigma -1"),
         (vec!["monte-carlo", "--out", d, "--jobs", "0"], "--jobs 0"),

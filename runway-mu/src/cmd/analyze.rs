@@ -78,7 +78,7 @@ struct EstimationArgs {
     #[command(flatten)]
     common: Common,
     /// Noise cases: every recorder noise sigma times each scale (repeat; default 1 and 2).
-    #[arg(long = "noise-scale", value_name = "K")]
+    #[arg(long = "noise-scale", value_name = "K", allow_negative_numbers = true)]
     noise_scales: Vec<f64>,
     /// A high-rate recorder at HZ instead of the thesis's Appendix M recorder (8 Hz).
     #[arg(long, value_name = "HZ")]
@@ -109,7 +109,12 @@ struct SensitivityArgs {
     #[arg(long = "param", value_name = "NAME")]
     params: Vec<String>,
     /// Largest error, percent.
-    #[arg(long, default_value_t = 25.0, value_name = "PCT")]
+    #[arg(
+        long,
+        default_value_t = 25.0,
+        value_name = "PCT",
+        allow_negative_numbers = true
+    )]
     max_error: f64,
     /// Error steps on each side of zero.
     #[arg(long, default_value_t = 5)]
@@ -125,10 +130,20 @@ struct McArgs {
     #[arg(long, default_value_t = 1000)]
     runs: usize,
     /// Standard deviation of each parameter's error, percent.
-    #[arg(long, default_value_t = 9.0, value_name = "PCT")]
+    #[arg(
+        long,
+        default_value_t = 9.0,
+        value_name = "PCT",
+        allow_negative_numbers = true
+    )]
     sigma: f64,
     /// Bound of each parameter's error, percent (redrawn beyond it).
-    #[arg(long, default_value_t = 27.0, value_name = "PCT")]
+    #[arg(
+        long,
+        default_value_t = 27.0,
+        value_name = "PCT",
+        allow_negative_numbers = true
+    )]
     bound: f64,
     /// Simulate every run's landing anew (run_landing) instead of re-estimating each surface's one landing.
     #[arg(long)]
