@@ -660,7 +660,16 @@ impl Estimator {
         // resolution step over seconds of ground roll) and its noise after
         // smoothing.
         let rot = |m: f64, a: f64| (1.0 + m * m) * a;
-        slot(7, (rot(mu, u.attitude_rad), rot(mu_b, u.attitude_rad)));
+        slot(
+            crate::sample::ATTITUDE_SLOT,
+            (rot(mu, u.attitude_rad), rot(mu_b, u.attitude_rad)),
+        );
+        let x_rwy = *c_rb * Vec3::<Body>::new(1.0, 0.0, 0.0);
+        let pitch_rwy = (-x_rwy.z()).clamp(-1.0, 1.0).asin();
+        for p in [&mut pl, &mut pb] {
+            p.attitude_pitch_rad = pitch_rwy;
+            p.attitude_step_rad = 12f64.sqrt() * u.attitude_rad;
+        }
         let att_noise = u.attitude_rad * smooth_gain;
         sq(&mut noise, (rot(mu, att_noise), rot(mu_b, att_noise)));
         (pl.noise, pb.noise) = (noise.0.sqrt(), noise.1.sqrt());

@@ -181,6 +181,11 @@ pub const CORRELATED_SOURCES: [&str; N_CORRELATED] = [
 /// fills ([`crate::calibrate::estimate_calibrated`]).
 pub const CALIBRATION_SLOT: usize = 8;
 
+/// Slot of [`SigmaParts::correlated`] of the attitude resolution: a bias
+/// while the attitude reads the same, averaged over a phase whose pitch
+/// moves ([`crate::uncertainty::mean_sigma`]).
+pub const ATTITUDE_SLOT: usize = 7;
+
 /// One frame's sigma split by how it behaves over the frames of a phase
 /// (docs/estimator.md, "Sigma of a phase's mean"). The frame's sigma is
 /// `sqrt(|correlated|^2 + noise^2 + rate_noise^2)`.
@@ -211,6 +216,14 @@ pub struct SigmaParts {
     /// frames the mean's sigma is `rate_noise * rate_edge_frames / N`
     /// ([`crate::filter::SavitzkyGolay::derivative_mean_edge_frames`]).
     pub rate_edge_frames: f64,
+    /// The frame's pitch relative to the runway (rad), and the attitude's
+    /// quantisation step (rad; `sqrt 12` times the file's `attitude_rad`):
+    /// over a phase the resolution's error averages as the pitch moves
+    /// through the steps ([`ATTITUDE_SLOT`], [`crate::uncertainty::mean_sigma`]).
+    #[serde(default)]
+    pub attitude_pitch_rad: f64,
+    #[serde(default)]
+    pub attitude_step_rad: f64,
 }
 
 impl SigmaParts {

@@ -26,7 +26,7 @@
 //! recorder's quantisation of a slowly varying parameter is not noise but a
 //! bias, and is counted as one: the attitude resolution).
 
-use crate::sample::{Estimate, SigmaParts, N_CORRELATED};
+use crate::sample::{Estimate, SigmaParts, ATTITUDE_SLOT, N_CORRELATED};
 use serde::Serialize;
 
 /// Which coefficient.
@@ -77,8 +77,12 @@ pub fn mean_sigma<'a>(estimates: impl IntoIterator<Item = &'a Estimate>, which: 
     let (mut sum, mut sum_sigma, mut noise2, mut rate) = (0.0, 0.0, 0.0, 0.0);
     let (mut tau, mut edge) = (0.0, 0.0);
     let mut corr = [0.0; N_CORRELATED];
+    let (mut pitch, mut pitch2, mut step) = (0.0, 0.0, 0.0);
     for e in estimates.into_iter().filter(|e| e.valid) {
         let (mu, p, sigma) = parts(e, which);
+        pitch += p.attitude_pitch_rad;
+        pitch2 += p.attitude_pitch_rad * p.attitude_pitch_rad;
+        step += p.attitude_step_rad;
         n += 1;
         sum += mu;
         sum_sigma += sigma;
@@ -92,6 +96,12 @@ pub fn mean_sigma<'a>(estimates: impl IntoIterator<Item = &'a Estimate>, which: 
         return None;
     }
     let nf = n as f64;
+    // The attitude resolution averages as the pitch moves through its
+    // steps: Sheppard's correction takes the quantisation's own variance
+    // out of the recorded pitch's.
+    let spread2 = (pitch2 / nf - (pitch / nf).powi(2)).max(0.0);
+    let step = step / nf;
+    corr[ATTITUDE_SLOT] *= quantisation_mean_factor((spread2 - step * step / 12.0).max(0.0).sqrt(), step);
     let corr2: f64 = corr.iter().map(|c| (c / nf).powi(2)).sum();
     let tau = (tau / nf).max(1.0);
     let noise_var = noise2 / nf * (tau / nf).min(1.0);
@@ -110,8 +120,124 @@ pub fn mean_sigma<'a>(estimates: impl IntoIterator<Item = &'a Estimate>, which: 
     })
 }
 
+/// Terms of the Fourier series of the quantisation error in
+/// [`quantisation_mean_factor`] (the tail beyond is below 2 % of the sum).
+const QUANTISATION_TERMS: usize = 50;
+
+/// The sigma of the mean quantisation error of a signal over a phase, as a
+/// fraction of one frame's (`step / sqrt 12`), for a signal whose values
+/// over the phase spread with standard deviation `spread` (same unit as
+/// `step`) and an unknown offset against the quantiser's steps (uniform).
+///
+/// The error `q(x) - x` is a sawtooth of period `step`,
+/// `sum_k (step / (pi k)) (-1)^k sin(2 pi k x / step)`; over the phase each
+/// harmonic averages by the characteristic function of the spread at
+/// `2 pi k / step`, and over the offset its mean square is half its
+/// amplitude's square, so the variance of the mean is
+/// `step^2 / (2 pi^2) sum_k c_k^2 / k^2` against `step^2 / 12` (all
+/// `c_k = 1`) for one frame. `c_k` is taken as the larger of a Gaussian's,
+/// `exp(-2 pi^2 k^2 s^2 / step^2)`, and a uniform sweep's of the same
+/// spread, `|sinc(pi k sqrt(12) s / step)|`, whose tail decays slowly: the
+/// phase's distribution is neither. 1 for a constant signal (a bias), near
+/// 0 once the signal sweeps through a few steps. A step of 0 (nothing
+/// quantised) gives 1.
+pub fn quantisation_mean_factor(spread: f64, step: f64) -> f64 {
+    if !(step > 0.0 && spread.is_finite() && spread > 0.0) {
+        return 1.0;
+    }
+    let r = spread / step;
+    let (mut num, mut den) = (0.0, 0.0);
+    for k in 1..=QUANTISATION_TERMS {
+        let k = k as f64;
+        let w = 1.0 / (k * k);
+        let gauss = (-2.0 * std::f64::consts::PI.powi(2) * k * k * r * r).exp();
+        let x = std::f64::consts::PI * k * 12f64.sqrt() * r;
+        let sweep = (x.sin() / x).abs();
+        let c = gauss.max(sweep);
+        num += w * c * c;
+        den += w;
+    }
+    (num / den).sqrt()
+}
+
 #[cfg(test)]
 mod tests {
+
+    /// The factor against the quantisation it models: signals over a phase
+    /// (constant, drifting, sweeping, noisy, narrow across a step
+    /// boundary), each quantised at 1000 offsets against the steps; the rms
+    /// over offsets of the phase's mean error, against the factor times one
+    /// frame's `step / sqrt 12`, with the spread taken as `mean_sigma`
+    /// takes it (the quantised values' standard deviation, less Sheppard's
+    /// `step^2 / 12`). It must not understate (at least 0.75 of the
+    /// observed) and must fall once the signal sweeps through steps.
+    #[test]
+    fn quantisation_mean_factor_covers_the_averaged_quantisation_error() {
+        let step = 0.5f64;
+        let n = 60;
+        let shapes: Vec<(&str, Vec<f64>)> = vec![
+            ("constant", vec![0.0; n]),
+            (
+                "drift of a quarter step",
+                (0..n).map(|i| 0.125 * i as f64 / n as f64).collect(),
+            ),
+            (
+                "sweep of one step",
+                (0..n).map(|i| step * i as f64 / n as f64).collect(),
+            ),
+            (
+                "sweep of two steps",
+                (0..n).map(|i| 2.0 * step * i as f64 / n as f64).collect(),
+            ),
+            (
+                "sweep of three and a half",
+                (0..n).map(|i| 3.5 * step * i as f64 / n as f64).collect(),
+            ),
+            (
+                "sinusoid of one step",
+                (0..n).map(|i| 0.5 * step * (0.3 * i as f64).sin()).collect(),
+            ),
+            (
+                "noise of 0.3 step",
+                (0..n)
+                    .map(|i| {
+                        0.3 * step
+                            * ((i as f64 * 12.9898).sin() * 43758.5453)
+                                .fract()
+                                .abs()
+                                .mul_add(2.0, -1.0)
+                            * 1.7
+                    })
+                    .collect(),
+            ),
+        ];
+        for (name, x) in shapes {
+            let (mut ss, mut factor) = (0.0, 0.0);
+            let offsets = 1000;
+            for o in 0..offsets {
+                let off = step * (o as f64 + 0.5) / offsets as f64;
+                let q: Vec<f64> = x.iter().map(|v| ((v + off) / step).round() * step).collect();
+                let mean_err = q.iter().zip(&x).map(|(q, v)| q - (v + off)).sum::<f64>() / n as f64;
+                ss += mean_err * mean_err;
+                let m = q.iter().sum::<f64>() / n as f64;
+                let var = q.iter().map(|v| (v - m).powi(2)).sum::<f64>() / n as f64;
+                factor += quantisation_mean_factor((var - step * step / 12.0).max(0.0).sqrt(), step);
+            }
+            let observed = (ss / offsets as f64).sqrt() / (step / 12f64.sqrt());
+            let modelled = factor / offsets as f64;
+            eprintln!("{name}: observed {observed:.3}, modelled {modelled:.3} (of one frame's)");
+            assert!(
+                modelled >= 0.75 * observed,
+                "{name}: modelled {modelled:.3} < observed {observed:.3}"
+            );
+            if name.starts_with("sweep of t") {
+                assert!(modelled < 0.3, "{name}: {modelled:.3}");
+            }
+        }
+        assert_eq!(quantisation_mean_factor(0.0, step), 1.0);
+        assert_eq!(quantisation_mean_factor(0.3, 0.0), 1.0);
+    }
+
     use super::*;
 
     fn frame(mu: f64, corr: f64, noise: f64, rate: f64) -> Estimate {

@@ -120,6 +120,16 @@ fn landing(
     }
     let (wind_seed, fdr_seed) = runway_friction_sim::batch::run_seeds(seed, 0);
     fdr.seed = fdr_seed;
+    if noise {
+        // Accelerometer biases as the aircraft file declares them
+        // (`uncertainty.specific_force_bias_mps2`, one sigma 0.0196 m/s^2 =
+        // 2 mg per axis): the Appendix M recorder's own specs carry none.
+        let sigma_g = Aircraft::default_bizjet().uncertainty.specific_force_bias_mps2 / estimator::G0_MPS2;
+        let mut z = normal_stream(fdr_seed ^ 0xb1a5);
+        fdr.long_accel.bias = sigma_g * z();
+        fdr.lat_accel.bias = sigma_g * z();
+        fdr.normal_accel.bias = sigma_g * z();
+    }
     let opts = RunOptions {
         fdr,
         seed: wind_seed,
@@ -313,6 +323,19 @@ pub fn describe(c: &Calibration) -> String {
 pub fn offline_samples(r: &LandingResult) -> Vec<FdrSample> {
     let frames: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();
     estimator::held::reconstruct_held(&frames).0
+}
+
+/// Standard normal draws from a deterministic stream of `seed`.
+fn normal_stream(seed: u64) -> impl FnMut() -> f64 {
+    let mut state = seed;
+    move || {
+        let mut uniform = || {
+            state = runway_friction_sim::batch::run_seeds(state, 7).0;
+            ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+        };
+        let (u1, u2) = (uniform(), uniform());
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
 }
 
 /// A draw of the four factors, each `1 + e` with `e` normal (sigma

@@ -112,6 +112,26 @@ pub fn to_airborne_columns(a: &mut [f64; NP]) {
     a[ground_index(FactorKind::GroundDragScale)] = 0.0;
 }
 
+/// A free-roll row's columns: the spoiler drag increment
+/// ([`FactorKind::GroundDragScale`]) is not fitted there. In the free roll
+/// the spoiler drag and the runway contaminant's displacement drag (CS-25
+/// AMC 25.1591: `0.5 rho V^2 C_D` over the tyre's frontal area in the
+/// layer) are both speed-squared and cannot be told apart, and the runway
+/// state is what is being measured: fitted, a wet or snow-covered runway's
+/// contaminant drag was taken for spoiler drag and removed from the tyre
+/// force (a -0.7 % shift of the braking mu on the simulator's snow-ice
+/// landings, and the worst case of perturbed files 2.6 % instead of 1.4 %).
+/// The increment keeps its prior, which stays in `mu_sigma`, and follows
+/// the drag scale (additively, [`FactorKind::GroundDragScale`]), which the
+/// free roll and the approach do see.
+pub fn to_free_roll_columns(a: &mut [f64; NP]) {
+    a[ground_index(FactorKind::GroundDragScale)] = 0.0;
+}
+
+/// Reason of the spoiler drag increment's prior kept when the spoilers were
+/// out in a free roll ([`to_free_roll_columns`]).
+pub const SPOILER_NOT_FROM_FREE_ROLL: &str = "not fitted on the free roll: there the spoiler drag and the runway contaminant's displacement drag are both speed-squared and cannot be told apart, and the runway state is what is being measured; prior kept (in mu_sigma), the increment follows drag_scale";
+
 /// Parameter index of a ground-roll factor (its position in [`FactorKind::ALL`]).
 pub fn ground_index(k: FactorKind) -> usize {
     FactorKind::ALL.iter().position(|x| *x == k).unwrap_or(0)

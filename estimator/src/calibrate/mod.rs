@@ -273,6 +273,9 @@ pub fn calibrate(
             "no airborne segment in the recording".to_string()
         });
     }
+    // The spoilers were out in a free roll (their drag increment had a
+    // term there, which the fit does not use: lsq::to_free_roll_columns).
+    let mut spoiler_in_free_roll = false;
     if !segments.is_empty() {
         // Columns: the estimator re-run with each factor stepped.
         let mut runs = Vec::new();
@@ -316,6 +319,8 @@ pub fn calibrate(
                         for (j, k) in FactorKind::ALL.iter().enumerate() {
                             a[j] = (free_quantity(aircraft, s, &runs[j][f]).0 - q0) / k.step();
                         }
+                        spoiler_in_free_roll |= a[index(FactorKind::GroundDragScale)] != 0.0;
+                        lsq::to_free_roll_columns(&mut a);
                         rows.push(lsq::Row {
                             group: 3,
                             kind: seg.kind,
@@ -440,6 +445,15 @@ pub fn calibrate(
                 f.reason = Some(format!(
                     "ground configuration (spoilers, ground effect, alpha near zero): not identified by the free roll, whose longitudinal balance does not determine it: the aircraft file's value is kept with its prior sigma{told}"
                 ));
+            }
+        }
+    }
+    if spoiler_in_free_roll {
+        // Not a zero term: its prior stays in mu_sigma (estimate_calibrated
+        // leaves only zero-term factors out).
+        for f in fit.factors.iter_mut() {
+            if f.kind == FactorKind::GroundDragScale && f.status == FactorStatus::PriorKept {
+                f.reason = Some(lsq::SPOILER_NOT_FROM_FREE_ROLL.into());
             }
         }
     }

@@ -595,6 +595,7 @@ impl OnlineCalibrator {
                 for (j, k) in FactorKind::ALL.iter().enumerate() {
                     a[0][j] = (self.free_quantity(gs, &es[j]).0 - q0) / k.step();
                 }
+                lsq::to_free_roll_columns(&mut a[0]);
                 PendingRow {
                     frame: i,
                     n: 1,
