@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RunwayFriction" guid="{bddb4051-dcbd-1390-3645-af30ad69f803}" description="Tyre-runway friction coefficient of a landing aircraft from flight-data-recorder parameters (force and moment equilibrium of the ground roll). The FMU keeps its own FDR frame clock (fdr_interval); communication steps may have any size up to one frame." generationTool="runway-friction-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RunwayFriction" guid="{64c1b32e-ce81-0b54-ad68-92447a9e8c83}" description="Tyre-runway friction coefficient of a landing aircraft from flight-data-recorder parameters (force and moment equilibrium of the ground roll). The FMU keeps its own FDR frame clock (fdr_interval); communication steps may have any size up to one frame." generationTool="runway-friction-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RunwayFriction" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -285,7 +285,7 @@
       <Real start="0.0" unit="m" displayUnit="ft"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="height_above_runway_available" valueReference="57" description="True when height_above_runway is measured; otherwise the aircraft file&apos;s on-ground value is used" causality="input" variability="discrete">
+    <ScalarVariable name="height_above_runway_available" valueReference="57" description="True when height_above_runway is measured; otherwise the aircraft file&apos;s on-ground value is used (on airborne frames with runway_pressure_altitude_available, that value plus the pressure altitude above the runway&apos;s)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 59 -->
@@ -635,6 +635,14 @@
     <!-- index 145 -->
     <ScalarVariable name="ground_roll_correction_sigma" valueReference="144" description="One-sigma uncertainty of ground_roll_correction, from the factors&apos; full covariance" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="runway_pressure_altitude" valueReference="145" description="Pressure altitude of the runway&apos;s touchdown zone (used when runway_pressure_altitude_available): an airborne frame (on_ground_known and on_ground false) without height_above_runway_available then has the height above the runway of the aircraft file&apos;s on-ground value plus max(0, pressure_altitude - runway_pressure_altitude): the approach&apos;s ground effect, and rows for the real-time calibration&apos;s approach fit. From the airport elevation and the QNH, or the recorder&apos;s on-ground pressure altitude at the same airport (docs/fmu.md, Real-time calibration); -1000 m to 6000 m covers every runway at any QNH" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" unit="m" displayUnit="ft" min="-1000.0" max="6000.0"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="runway_pressure_altitude_available" valueReference="146" description="True when runway_pressure_altitude is given: the approach&apos;s airborne frames without a measured height get one from the pressure altitude; false: they keep the aircraft file&apos;s on-ground value (and the real-time calibration uses no approach rows without height_above_runway_available)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

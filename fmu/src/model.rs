@@ -8,7 +8,7 @@
 #![forbid(unsafe_code)]
 
 use crate::variables::{self as vars, vr, Causality, Start, Var, VarType, Variability, N_VARS, VARIABLES};
-use estimator::calibrate::{OnlineCalibrator, OnlineConfig};
+use estimator::calibrate::{height, OnlineCalibrator, OnlineConfig};
 use estimator::{
     status, Aircraft, Body, Estimate, Estimator, EstimatorConfig, EulerAngles, ExternalAero, FdrSample,
     RunwayOrientation, Vec3, MAX_ENGINES,
@@ -1131,12 +1131,49 @@ impl Model {
             main_wheel_speed_mps: b(vr::WHEEL_SPEEDS_AVAILABLE)
                 .then(|| [r(vr::WHEEL_SPEED_LEFT), r(vr::WHEEL_SPEED_RIGHT)]),
             on_ground: b(vr::ON_GROUND_KNOWN).then(|| b(vr::ON_GROUND)),
-            height_above_runway_m: b(vr::HEIGHT_AVAILABLE).then(|| r(vr::HEIGHT_ABOVE_RUNWAY)),
+            height_above_runway_m: self.height_above_runway_m(),
             external_aero: (b(vr::USE_EXTERNAL_AERO) && b(vr::EXT_AERO_AVAILABLE)).then(|| ExternalAero {
                 force_body_n: v3(vr::EXT_AERO_FORCE_X),
                 moment_body_n_m: v3(vr::EXT_AERO_MOMENT_X),
             }),
         }
+    }
+
+    /// The frame's height of the aerodynamic reference above the runway:
+    /// the measured one with `height_above_runway_available`; else, on an
+    /// airborne frame (the air/ground discrete recorded and saying air) with
+    /// `runway_pressure_altitude_available`, the on-ground height plus the
+    /// pressure altitude above the runway's
+    /// ([`height::height_from_pressure_altitude`], the offline calibration's
+    /// formula), capped at the input's plausible maximum (ground effect is
+    /// nil far below it); else none (the estimator uses the on-ground
+    /// height). On-ground frames keep the gear's height: a barometric one
+    /// would add the pressure altitude's noise to the ground roll's ground
+    /// effect. The estimator sees the derived height too: on an airborne
+    /// frame it changes only the ground effect of an estimate that is not
+    /// valid anyway (status bit 4), and the calibrator's approach rows need
+    /// it ([`estimator::calibrate::segments`]).
+    fn height_above_runway_m(&self) -> Option<f64> {
+        let b = |v: u32| self.values.boolean[v as usize];
+        if b(vr::HEIGHT_AVAILABLE) {
+            return Some(self.input(vr::HEIGHT_ABOVE_RUNWAY));
+        }
+        let airborne = b(vr::ON_GROUND_KNOWN) && !b(vr::ON_GROUND);
+        if !(airborne && b(vr::RUNWAY_PRESSURE_ALTITUDE_AVAILABLE)) {
+            return None;
+        }
+        let on_ground_m = self.estimator.as_ref()?.aircraft().aero_height_on_ground_m();
+        let h = height::height_from_pressure_altitude(
+            on_ground_m,
+            self.input(vr::PRESSURE_ALTITUDE),
+            self.values.real[vr::RUNWAY_PRESSURE_ALTITUDE as usize],
+        );
+        let max_m = VARIABLES[vr::HEIGHT_ABOVE_RUNWAY as usize]
+            .plausible
+            .map_or(f64::INFINITY, |(_, hi)| hi);
+        // NaN (an implausible pressure altitude) stays NaN: the frame is
+        // then invalid for its pressure altitude anyway.
+        Some(if h > max_m { max_m } else { h })
     }
 
     fn write_outputs(&mut self, e: &Estimate, uncalibrated: &Estimate) {

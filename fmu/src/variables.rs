@@ -431,6 +431,10 @@ pub mod vr {
     pub const GROUND_ROLL_FACTORS: u32 = 125;
     pub const GROUND_ROLL_CORRECTION: u32 = 143;
     pub const GROUND_ROLL_CORRECTION_SIGMA: u32 = 144;
+    // Added with issue 9: the runway's pressure altitude, for a height on
+    // the approach without a radio height (after everything else).
+    pub const RUNWAY_PRESSURE_ALTITUDE: u32 = 145;
+    pub const RUNWAY_PRESSURE_ALTITUDE_AVAILABLE: u32 = 146;
 }
 
 /// The approach (airborne) configuration's factors the FMU reports (value,
@@ -565,7 +569,7 @@ pub const VARIABLES: &[Var] = &[
     boolean(54, "on_ground", IN, true, "Air/ground discrete: true on ground (used when on_ground_known)"),
     boolean(55, "on_ground_known", IN, false, "True when the air/ground discrete is recorded"),
     real(56, "height_above_runway", IN, M, FT, 0.0, "Height of the aerodynamic reference above the runway for ground effect (used when height_above_runway_available)").plausible(-1.0, 10000.0),
-    boolean(57, "height_above_runway_available", IN, false, "True when height_above_runway is measured; otherwise the aircraft file's on-ground value is used"),
+    boolean(57, "height_above_runway_available", IN, false, "True when height_above_runway is measured; otherwise the aircraft file's on-ground value is used (on airborne frames with runway_pressure_altitude_available, that value plus the pressure altitude above the runway's)"),
     real(58, "ext_aero_force_x", IN, NEWTON, KN, 0.0, "External aerodynamic force about the CG, body x (used with use_external_aero)").plausible(-1.0e7, 1.0e7),
     real(59, "ext_aero_force_y", IN, NEWTON, KN, 0.0, "External aerodynamic force, body y (used with use_external_aero)").plausible(-1.0e7, 1.0e7),
     real(60, "ext_aero_force_z", IN, NEWTON, KN, 0.0, "External aerodynamic force, body z (used with use_external_aero)").plausible(-1.0e7, 1.0e7),
@@ -658,6 +662,9 @@ pub const VARIABLES: &[Var] = &[
     integer(142, "ground_roll_accel_bias_z_status", OUT, 0, "ground_roll_accel_bias_z: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
     real(143, "ground_roll_correction", OUT, NEWTON, KN, 0.0, "The free roll's correction of drag less idle thrust (and x bias): the retarding force the ground-roll factors add at the free roll's mean frame, positive when the file's drag less thrust was too small; determined even when drag and thrust are not separated"),
     real(144, "ground_roll_correction_sigma", OUT, NEWTON, KN, 0.0, "One-sigma uncertainty of ground_roll_correction, from the factors' full covariance"),
+    // ---- added with issue 9: a height for the approach from the pressure altitude
+    real(145, "runway_pressure_altitude", PAR, M, FT, 0.0, "Pressure altitude of the runway's touchdown zone (used when runway_pressure_altitude_available): an airborne frame (on_ground_known and on_ground false) without height_above_runway_available then has the height above the runway of the aircraft file's on-ground value plus max(0, pressure_altitude - runway_pressure_altitude): the approach's ground effect, and rows for the real-time calibration's approach fit. From the airport elevation and the QNH, or the recorder's on-ground pressure altitude at the same airport (docs/fmu.md, Real-time calibration); -1000 m to 6000 m covers every runway at any QNH").range(-1000.0, 6000.0),
+    boolean(146, "runway_pressure_altitude_available", PAR, false, "True when runway_pressure_altitude is given: the approach's airborne frames without a measured height get one from the pressure altitude; false: they keep the aircraft file's on-ground value (and the real-time calibration uses no approach rows without height_above_runway_available)"),
 ];
 
 /// Number of variables (and one more than the largest value reference).
@@ -677,7 +684,7 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
 
 /// Bump when the model's behaviour or its saved-state layout changes without
 /// a change to the table or the shipped aircraft file (both are hashed).
-pub const MODEL_REVISION: &str = "runway-friction-fmu model 5";
+pub const MODEL_REVISION: &str = "runway-friction-fmu model 6";
 
 const fn fnv1a(mut h: u64, bytes: &[u8]) -> u64 {
     let mut i = 0;
@@ -922,6 +929,14 @@ mod tests {
             Some("mu_braking_sigma")
         );
         assert_eq!(by_vr(vr::OVERRIDE_MASS).map(|v| v.name), Some("override_mass"));
+        assert_eq!(
+            by_vr(vr::RUNWAY_PRESSURE_ALTITUDE).map(|v| v.name),
+            Some("runway_pressure_altitude")
+        );
+        assert_eq!(
+            by_vr(vr::RUNWAY_PRESSURE_ALTITUDE_AVAILABLE).map(|v| v.name),
+            Some("runway_pressure_altitude_available")
+        );
         for k in 0..AIRCRAFT_OVERRIDES.len() {
             let v = by_vr(AIRCRAFT_OVERRIDES.start + k as u32).unwrap();
             let switch = by_vr(override_switch(k)).unwrap().name;

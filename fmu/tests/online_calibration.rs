@@ -9,17 +9,17 @@
 //! recorder with noise, quantisation and bias).
 
 use estimator::calibrate::{
-    calibrate, Calibration, FactorKind, FactorResult, FactorSet, FactorStatus, OnlineCalibrator,
+    calibrate, height, Calibration, FactorKind, FactorResult, FactorSet, FactorStatus, OnlineCalibrator,
     OnlineConfig, OnlineState,
 };
 use estimator::{estimate_offline, Aircraft, Estimate, EstimatorConfig, FdrSample};
-use runway_friction_fmu::model::{Model, NullLogger, Status};
+use runway_friction_fmu::model::{Logger, Model, NullLogger, Status};
 use runway_friction_fmu::variables::{self as vars, vr};
 use runway_friction_sim::tyre::Surface;
 use runway_friction_sim::{estimator_config, run_landing, FdrConfig, RunOptions, Scenario};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::sync::OnceLock;
+use std::sync::{Arc, Mutex, OnceLock};
 
 struct Counting;
 thread_local! {
@@ -47,6 +47,9 @@ struct Landing {
     ac: Aircraft,
     cfg: EstimatorConfig,
     samples: Vec<FdrSample>,
+    /// The scenario's field pressure altitude (the runway's, from the
+    /// airport's elevation and the QNH as a pilot would have it).
+    runway_elevation_m: f64,
 }
 
 /// One approach landing on a wet runway (simulated once per test binary).
@@ -75,7 +78,12 @@ fn landing() -> &'static Landing {
         let r = run_landing(&ac, &sc, &opts, |_| {}).expect("the landing runs");
         let cfg = estimator_config(&ac, &sc, &opts).expect("config");
         let samples = r.frames.iter().map(|f| f.sample).collect();
-        Landing { ac, cfg, samples }
+        Landing {
+            ac,
+            cfg,
+            samples,
+            runway_elevation_m: sc.runway.elevation_m,
+        }
     })
 }
 
@@ -334,9 +342,16 @@ struct Row {
 }
 
 fn run_fmu(l: &Landing, online: bool) -> Vec<Row> {
+    run_fmu_on(l, &l.samples, online, None)
+}
+
+/// The FMU on `samples` (frames of the landing `l`), with the parameter
+/// `runway_pressure_altitude` set (and its `_available` flag true) when
+/// `runway_palt_m` is given.
+fn run_fmu_on(l: &Landing, samples: &[FdrSample], online: bool, runway_palt_m: Option<f64>) -> Vec<Row> {
     let mut m = Model::new("online", None, Box::new(NullLogger), false);
     let dt = l.cfg.sample_interval_s;
-    let t0 = l.samples[0].time_s;
+    let t0 = samples[0].time_s;
     assert_eq!(m.setup_experiment("setup", t0), Status::Ok);
     assert_eq!(m.set_real("set", &[vr::FDR_INTERVAL], &[dt]), Status::Ok);
     assert_eq!(
@@ -347,6 +362,21 @@ fn run_fmu(l: &Landing, online: bool) -> Vec<Row> {
         m.set("set", &[vr::ONLINE_CALIBRATION], &[online], |x: bool| x),
         Status::Ok
     );
+    if let Some(p) = runway_palt_m {
+        assert_eq!(
+            m.set_real("set", &[vr::RUNWAY_PRESSURE_ALTITUDE], &[p]),
+            Status::Ok
+        );
+        assert_eq!(
+            m.set(
+                "set",
+                &[vr::RUNWAY_PRESSURE_ALTITUDE_AVAILABLE],
+                &[true],
+                |x: bool| x
+            ),
+            Status::Ok
+        );
+    }
     assert_eq!(m.enter_initialization_mode("enter"), Status::Ok);
     assert_eq!(m.exit_initialization_mode("exit"), Status::Ok);
     let factor_vrs: Vec<u32> = (0..12)
@@ -354,7 +384,7 @@ fn run_fmu(l: &Landing, online: bool) -> Vec<Row> {
         .collect();
     let mut rows = Vec::new();
     COUNT.with(|n| n.set(0));
-    for (k, s) in l.samples.iter().enumerate() {
+    for (k, s) in samples.iter().enumerate() {
         set_inputs(&mut m, s);
         let t = t0 + k as f64 * dt;
         COUNTING.with(|a| a.set(true));
@@ -573,4 +603,201 @@ fn fmu_state_round_trip_keeps_the_calibration() {
         format!("{:?}", b.calibrator().unwrap().report())
     );
     assert_eq!(b.calibrator().unwrap().state(), OnlineState::Frozen);
+}
+
+// ---- without a radio height: runway_pressure_altitude -------------------------
+
+/// The landing's frames as a recorder without a radio height gives them:
+/// the simulator's `record_aero_height = false` drops only this field (the
+/// recorder holds the height either way, sim/src/fdr.rs), so these are the
+/// frames of `fdr.record_aero_height = false` on the same run.
+fn without_radio_height(l: &Landing) -> Vec<FdrSample> {
+    l.samples
+        .iter()
+        .map(|s| FdrSample {
+            height_above_runway_m: None,
+            ..*s
+        })
+        .collect()
+}
+
+/// The approach factor outputs (value, sigma, status) of the last row.
+fn approach_outputs(rows: &[Row]) -> &[(f64, f64, i32)] {
+    &rows.last().expect("rows").factors[..vars::APPROACH_FACTORS.len()]
+}
+
+fn approach_index(k: FactorKind) -> usize {
+    vars::APPROACH_FACTORS
+        .iter()
+        .position(|x| *x == k)
+        .expect("an approach factor")
+}
+
+/// Without a radio height the real-time calibrator has no approach rows:
+/// every approach factor keeps its prior. With `runway_pressure_altitude`
+/// set to the scenario's field elevation (what a user has from the
+/// airport's elevation and the QNH; the recorder's pressure altitude
+/// carries its Appendix M bias and noise against it, and the static source
+/// sits above the runway), the approach's lift scale is identified and
+/// within 5 % of 1 (the file's approach lift is about 0.98 of the
+/// simulator's), and a 10 m error in the parameter moves it by less than
+/// 0.01. The ground roll's frames are unchanged: the uncalibrated
+/// estimate a filter window after touchdown is bit for bit the one without
+/// the parameter. No DoStep allocates (checked in `run_fmu_on`).
+#[test]
+fn the_runway_pressure_altitude_gives_the_approach_rows_without_a_radio_height() {
+    let l = landing();
+    let samples = without_radio_height(l);
+    assert!(samples.iter().any(|s| s.on_ground == Some(false)), "an approach");
+    let none = run_fmu_on(l, &samples, true, None);
+    for (k, (v, _, status)) in vars::APPROACH_FACTORS.iter().zip(approach_outputs(&none)) {
+        assert_eq!(*status, 0, "{} without a height: status", k.name());
+        assert_eq!(*v, k.identity(), "{} without a height: value", k.name());
+    }
+    let with = run_fmu_on(l, &samples, true, Some(l.runway_elevation_m));
+    let out = approach_outputs(&with);
+    for (k, (v, sg, st)) in vars::APPROACH_FACTORS.iter().zip(out) {
+        println!("approach {} = {v:.4} +- {sg:.4} status {st}", k.name());
+    }
+    let (lift, lift_sigma, lift_status) = out[approach_index(FactorKind::LiftScale)];
+    assert_eq!(lift_status, 1, "approach lift scale identified");
+    assert!(
+        (0.95..=1.05).contains(&lift) && lift_sigma > 0.0,
+        "approach lift scale {lift} +- {lift_sigma}"
+    );
+    // A runway pressure altitude 10 m off (a wrong QNH by about 1.2 hPa)
+    // moves the ground effect only in the last span above the runway: the
+    // approach's lift scale moves by less than 0.01 (measured: -10 m
+    // +0.0017, +10 m -0.0060 on this landing).
+    for dz in [-10.0, 10.0] {
+        let off = run_fmu_on(l, &samples, true, Some(l.runway_elevation_m + dz));
+        let (v, _, st) = approach_outputs(&off)[approach_index(FactorKind::LiftScale)];
+        assert!(
+            st == 1 && (v - lift).abs() < 0.01,
+            "runway pressure altitude {dz:+} m off: lift {v} (status {st}) against {lift}"
+        );
+    }
+    // The on-ground frames keep the gear's height: a window after the
+    // touchdown the uncalibrated estimates are those without the parameter.
+    let td = samples.iter().position(|s| s.on_ground == Some(true)).unwrap();
+    let window_s = (l.cfg.window_samples().unwrap() as f64) * l.cfg.sample_interval_s;
+    let t_settled = samples[td].time_s + window_s;
+    let mut compared = 0;
+    for (a, b) in none.iter().zip(&with) {
+        if a.t >= t_settled {
+            assert_eq!(
+                a.mu_b_uncal.to_bits(),
+                b.mu_b_uncal.to_bits(),
+                "frame at {} s",
+                a.t
+            );
+            compared += usize::from(a.valid);
+        }
+    }
+    assert!(compared > 20, "{compared} valid ground frames compared");
+}
+
+/// Through the FMU with `runway_pressure_altitude` the offline reference
+/// (`height::airborne_heights`: the median recorded pressure altitude of
+/// the on-ground frames after touchdown), the approach's factors are bit
+/// for bit those of the calibrator stepped on the offline code's own
+/// heights: the FMU derives every airborne frame's height with the same
+/// formula ([`height::height_from_pressure_altitude`]), leaves the
+/// on-ground frames alone, and the calibrator sees what it would see
+/// offline (the online fit equals the offline `calibrate` on the same
+/// frames, `online_fit_equals_offline_calibrate_on_the_same_frames`).
+#[test]
+fn the_fmu_heights_from_the_runway_pressure_altitude_are_the_offline_ones() {
+    let l = landing();
+    let samples = without_radio_height(l);
+    let (filled, fill) = height::airborne_heights(&samples, l.ac.aero_height_on_ground_m())
+        .expect("airborne frames without a height");
+    assert!(fill.derived_frames > 100, "{fill:?}");
+    let p0 = fill.references_m[0];
+    assert!(
+        fill.references_m.iter().all(|p| *p == p0),
+        "one runway: {:?}",
+        fill.references_m
+    );
+    let rows = run_fmu_on(l, &samples, true, Some(p0));
+    let (c, _) = {
+        let mut c = OnlineCalibrator::new(l.ac.clone(), l.cfg.clone(), OnlineConfig::default()).unwrap();
+        let out: Vec<Estimate> = filled.iter().map(|s| c.step(s)).collect();
+        (c, out)
+    };
+    let rep = c.report();
+    assert!(rep.approach.frames > 0, "the approach has rows");
+    let out = approach_outputs(&rows);
+    for (i, k) in vars::APPROACH_FACTORS.iter().enumerate() {
+        let f = rep.approach.factor(*k);
+        assert_eq!(
+            (out[i].0.to_bits(), out[i].1.to_bits(), out[i].2),
+            (f.value.to_bits(), f.sigma.to_bits(), f.status_code()),
+            "approach {}: FMU {:?}, calibrator {f:?}",
+            k.name(),
+            out[i]
+        );
+    }
+    assert_eq!(out[approach_index(FactorKind::LiftScale)].2, 1, "lift identified");
+}
+
+/// A logger that keeps the messages.
+struct Capture(Arc<Mutex<Vec<String>>>);
+impl Logger for Capture {
+    fn log(&self, _: Status, _: &str, message: &str) {
+        self.0.lock().unwrap().push(message.to_string());
+    }
+}
+
+/// A runway pressure altitude outside -1000..6000 m (no runway is there at
+/// any QNH), NaN or infinite is refused with an error naming the variable,
+/// and changes nothing; one inside is taken.
+#[test]
+fn an_implausible_runway_pressure_altitude_is_refused_naming_it() {
+    let var = vars::by_vr(vr::RUNWAY_PRESSURE_ALTITUDE).unwrap();
+    assert_eq!(var.name, "runway_pressure_altitude");
+    assert_eq!(var.range, Some((-1000.0, 6000.0)));
+    for bad in [6000.5, -1000.5, 1.0e9, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let log = Arc::new(Mutex::new(Vec::new()));
+        let mut m = Model::new("palt", None, Box::new(Capture(log.clone())), false);
+        assert_eq!(
+            m.set_real("fmi2SetReal", &[vr::RUNWAY_PRESSURE_ALTITUDE], &[bad]),
+            Status::Error,
+            "runway_pressure_altitude = {bad}"
+        );
+        let msgs = log.lock().unwrap().join("\n");
+        assert!(
+            msgs.contains("runway_pressure_altitude") && msgs.contains("range"),
+            "{bad}: {msgs}"
+        );
+    }
+    let mut m = Model::new("palt", None, Box::new(NullLogger), false);
+    assert_eq!(
+        m.set_real(
+            "set",
+            &[vr::RUNWAY_PRESSURE_ALTITUDE, vr::FDR_INTERVAL],
+            &[1e9, 0.25]
+        ),
+        Status::Error
+    );
+    // The refused Set changed nothing (the start values stand; Get is
+    // allowed in the Error state the refusal left).
+    let mut got = [f64::NAN; 2];
+    assert_eq!(
+        m.get_real("get", &[vr::RUNWAY_PRESSURE_ALTITUDE, vr::FDR_INTERVAL], &mut got),
+        Status::Ok
+    );
+    assert_eq!(got, [0.0, 0.125]);
+    let mut m = Model::new("palt", None, Box::new(NullLogger), false);
+    assert_eq!(
+        m.set_real("set", &[vr::RUNWAY_PRESSURE_ALTITUDE], &[1609.0]),
+        Status::Ok
+    );
+    assert_eq!(m.enter_initialization_mode("enter"), Status::Ok);
+    let mut got = [0.0];
+    assert_eq!(
+        m.get_real("get", &[vr::RUNWAY_PRESSURE_ALTITUDE], &mut got),
+        Status::Ok
+    );
+    assert_eq!(got[0], 1609.0);
 }

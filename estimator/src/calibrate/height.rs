@@ -27,12 +27,32 @@
 //! On-ground frames are left as they are: their height is the gear's, and a
 //! barometric one would add the pressure altitude's noise to the ground
 //! effect of every frame of the ground roll.
+//!
+//! In real time the reference cannot be taken from frames that have not
+//! happened: the FMU takes it from its parameter `runway_pressure_altitude`
+//! instead and applies the same [`height_from_pressure_altitude`].
 
 use crate::sample::FdrSample;
 
 /// How far from an airborne run's end the on-ground frames of its reference
 /// pressure altitude may be (s).
 pub const REFERENCE_WINDOW_S: f64 = 20.0;
+
+/// The height above the runway of the aerodynamic reference of an airborne
+/// frame at pressure altitude `palt_m` over a runway at `runway_palt_m`:
+/// `on_ground_height_m + max(0, palt_m - runway_palt_m)` (module docs).
+/// Below the runway's pressure altitude (the static source's error, noise)
+/// it is the on-ground height: the aircraft is not below the runway. The one
+/// formula of the offline [`airborne_heights`] and the FMU's real-time
+/// approach rows (its `runway_pressure_altitude` parameter); NaN in, NaN
+/// out.
+pub fn height_from_pressure_altitude(on_ground_height_m: f64, palt_m: f64, runway_palt_m: f64) -> f64 {
+    let above_m = palt_m - runway_palt_m;
+    if above_m.is_nan() {
+        return f64::NAN;
+    }
+    on_ground_height_m + above_m.max(0.0)
+}
 
 /// What [`airborne_heights`] did.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -78,8 +98,11 @@ pub fn airborne_heights(
             }
             match reference {
                 Some(p0) if s.pressure_altitude_m.is_finite() => {
-                    s.height_above_runway_m =
-                        Some(on_ground_height_m + (s.pressure_altitude_m - p0).max(0.0));
+                    s.height_above_runway_m = Some(height_from_pressure_altitude(
+                        on_ground_height_m,
+                        s.pressure_altitude_m,
+                        p0,
+                    ));
                     fill.derived_frames += 1;
                 }
                 _ => fill.missing_frames += 1,
@@ -158,6 +181,15 @@ mod tests {
         // The ground frames are untouched: the gear's height, not a
         // barometric one.
         assert!(out[10..].iter().all(|f| f.height_above_runway_m.is_none()));
+    }
+
+    #[test]
+    fn the_height_formula_clamps_below_the_runway_and_passes_nan() {
+        assert_eq!(height_from_pressure_altitude(1.5, 330.0, 300.0), 31.5);
+        // A static-source reading below the runway: on the ground height.
+        assert_eq!(height_from_pressure_altitude(1.5, 297.0, 300.0), 1.5);
+        assert!(height_from_pressure_altitude(1.5, f64::NAN, 300.0).is_nan());
+        assert!(height_from_pressure_altitude(1.5, 300.0, f64::NAN).is_nan());
     }
 
     #[test]
