@@ -1,6 +1,8 @@
 """Real-time calibration in the packaged FMUs (FMI 2.0 and 3.0) from fmpy:
 an approach landing's recorder frames (runway-mu land --approach
---fmu-inputs-csv), with online_calibration on and off."""
+--fmu-inputs-csv), with online_calibration on and off. The recorder has no
+radio height: the approach rows take their heights from the parameter
+runway_pressure_altitude."""
 
 import csv
 import subprocess
@@ -31,7 +33,7 @@ def approach_inputs(tmp_path_factory):
     return out
 
 
-def simulate(fmu_path, inputs, online):
+def read_signals(fmu_path, inputs):
     with open(inputs, newline="") as f:
         rows = list(csv.reader(f))
     header = [h.strip().strip('"') for h in rows[0]]
@@ -41,8 +43,26 @@ def simulate(fmu_path, inputs, online):
     signals = np.zeros(len(data), dtype=dtype)
     for i, n in enumerate(header):
         signals[n] = data[:, i] != 0 if types.get(n) == "Boolean" else data[:, i]
+    return signals
+
+
+def runway_pressure_altitude(signals):
+    """The recorder's own on-ground pressure altitude (median over the
+    ground roll): what a user takes at the departure airport when it is the
+    same airport."""
+    ground = signals["on_ground_known"] & signals["on_ground"]
+    return float(np.median(signals["pressure_altitude"][ground]))
+
+
+def simulate(fmu_path, inputs, online, runway_palt=True):
+    signals = read_signals(fmu_path, inputs)
+    assert not np.any(signals["height_above_runway_available"]), "no radio height recorded"
     start = {"online_calibration": True} if online else {}
-    return simulate_fmu(fmu_path, start_time=float(data[0, 0]), stop_time=float(data[-1, 0]) + DT,
+    if runway_palt:
+        start["runway_pressure_altitude"] = runway_pressure_altitude(signals)
+        start["runway_pressure_altitude_available"] = True
+    t = signals["time"]
+    return simulate_fmu(fmu_path, start_time=float(t[0]), stop_time=float(t[-1]) + DT,
                         output_interval=DT, input=signals, start_values=start, output=OUTPUTS)
 
 
@@ -91,3 +111,8 @@ def test_factors_freeze_at_brake_application_and_off_is_uncalibrated(fmu_path, a
     assert np.all(np.asarray(off["calibration_state"]) == 0)
     assert np.array_equal(np.asarray(off["mu_braking"]), mu_u)
     assert np.all(np.asarray(off["ground_roll_drag_scale"]) == 1.0)
+    # Without the runway's pressure altitude (and no radio height) the
+    # approach has no rows: every approach factor keeps its prior.
+    blind = simulate(fmu_path, approach_inputs, online=True, runway_palt=False)
+    for n in APPROACH:
+        assert np.all(np.asarray(blind[f"approach_{n}_status"]) == 0), n
