@@ -8,10 +8,17 @@
 //! correct aircraft file and with the perturbed one (CL x0.92,
 //! CD x1.15, thrust x0.9, mass +3 %, declaring 13.5 % in `[uncertainty]`).
 //!
-//! `cargo run --release -p runway-friction-fmu --example online_calibration_truth -- [seeds] [free_roll_s]`
+//! The recorder has no radio height, so by default the online calibrator
+//! has no approach rows. With the third argument `palt` its airborne frames
+//! get the height the FMU derives from its parameter
+//! `runway_pressure_altitude` set to the scenario's field elevation
+//! ([`height::height_from_pressure_altitude`], what the FMU does with
+//! `runway_pressure_altitude_available`).
+//!
+//! `cargo run --release -p runway-friction-fmu --example online_calibration_truth -- [seeds] [free_roll_s] [palt]`
 
 use estimator::calibrate::{
-    estimate_calibrated, CalibrationConfig, FactorSet, OnlineCalibrator, OnlineConfig,
+    estimate_calibrated, height, CalibrationConfig, FactorKind, FactorSet, OnlineCalibrator, OnlineConfig,
 };
 use estimator::{estimate_offline, Aircraft, Estimate, FdrSample};
 use runway_friction_sim::tyre::Surface;
@@ -48,9 +55,22 @@ fn main() {
     let free_roll_s: f64 = args
         .next()
         .map_or(4.0, |s| s.parse().expect("free roll: seconds"));
+    let runway_palt = match args.next().as_deref() {
+        None => false,
+        Some("palt") => true,
+        Some(other) => panic!("third argument `{other}`: `palt` or nothing"),
+    };
     let ac = Aircraft::default_bizjet();
+    println!(
+        "online approach heights: {}",
+        if runway_palt {
+            "from the runway's pressure altitude (the field elevation)"
+        } else {
+            "none (no approach rows)"
+        }
+    );
     println!("free roll {free_roll_s} s; errors against the truth's main-gear tyre mu over full braking");
-    println!("surface seed file | truth | uncalibrated | offline calibrated | online calibrated | online ground correction (N)");
+    println!("surface seed file | truth | uncalibrated | offline calibrated | online calibrated | online ground correction (N) | online approach lift / drag scale");
     let mut worst = [0.0f64; 3];
     let mut rms = [0.0f64; 3];
     let mut n = 0.0;
@@ -99,7 +119,21 @@ fn main() {
                     .expect("calibrate");
                 let mut c =
                     OnlineCalibrator::new(a.clone(), cfg.clone(), OnlineConfig::default()).expect("online");
-                let online: Vec<Estimate> = samples.iter().map(|s| c.step(s)).collect();
+                let h0 = a.aero_height_on_ground_m();
+                let online: Vec<Estimate> = samples
+                    .iter()
+                    .map(|s| {
+                        let mut o = *s;
+                        if runway_palt && o.on_ground == Some(false) && o.height_above_runway_m.is_none() {
+                            o.height_above_runway_m = Some(height::height_from_pressure_altitude(
+                                h0,
+                                o.pressure_altitude_m,
+                                sc.runway.elevation_m,
+                            ));
+                        }
+                        c.step(&o)
+                    })
+                    .collect();
                 let m = [
                     mean_braking(&plain, t0, t1),
                     mean_braking(&offline, t0, t1),
@@ -107,7 +141,7 @@ fn main() {
                 ];
                 let err = m.map(|x| 100.0 * (x / truth - 1.0));
                 println!(
-                    "{surface} {seed} {file} | {truth:.4} | {:.4} ({:+.2} %) | {:.4} ({:+.2} %) | {:.4} ({:+.2} %) | {:.0} +- {:.0} (ratio {:.2})",
+                    "{surface} {seed} {file} | {truth:.4} | {:.4} ({:+.2} %) | {:.4} ({:+.2} %) | {:.4} ({:+.2} %) | {:.0} +- {:.0} (ratio {:.2}) | {:.3} / {:.3}",
                     m[0],
                     err[0],
                     m[1],
@@ -116,7 +150,9 @@ fn main() {
                     err[2],
                     c.report().ground_correction_n,
                     c.report().ground_correction_sigma_n,
-                    c.report().ground.combination_ratio
+                    c.report().ground.combination_ratio,
+                    c.report().approach.factor(FactorKind::LiftScale).value,
+                    c.report().approach.factor(FactorKind::DragScale).value,
                 );
                 if file == "correct" {
                     for i in 0..3 {
