@@ -801,3 +801,61 @@ fn an_implausible_runway_pressure_altitude_is_refused_naming_it() {
     );
     assert_eq!(got[0], 1609.0);
 }
+
+/// The per-frame rule, on the FMU's own frame (`Model::sample`): a measured
+/// height wins; else an airborne frame (air/ground discrete recorded and
+/// saying air) with `runway_pressure_altitude_available` gets the on-ground
+/// height plus the pressure altitude above the runway's (never less than
+/// the on-ground height); on the ground, without the discrete, or without
+/// the parameter there is none (the estimator's on-ground height).
+#[test]
+fn the_frame_height_rule() {
+    let ac = Aircraft::default_bizjet();
+    let h0 = ac.aero_height_on_ground_m();
+    let runway_m = 1609.0;
+    let mk = |available: bool| {
+        let mut m = Model::new("rule", None, Box::new(NullLogger), false);
+        assert_eq!(
+            m.set_real("set", &[vr::RUNWAY_PRESSURE_ALTITUDE], &[runway_m]),
+            Status::Ok
+        );
+        let flag = [available];
+        assert_eq!(
+            m.set(
+                "set",
+                &[vr::RUNWAY_PRESSURE_ALTITUDE_AVAILABLE],
+                &flag,
+                |x: bool| x
+            ),
+            Status::Ok
+        );
+        assert_eq!(m.enter_initialization_mode("enter"), Status::Ok);
+        assert_eq!(m.exit_initialization_mode("exit"), Status::Ok);
+        m
+    };
+    let height = |m: &mut Model, palt: f64, known: bool, on_ground: bool, measured: Option<f64>| {
+        let r = [vr::PRESSURE_ALTITUDE, vr::HEIGHT_ABOVE_RUNWAY];
+        assert_eq!(
+            m.set_real("set", &r, &[palt, measured.unwrap_or(0.0)]),
+            Status::Ok
+        );
+        let b = [vr::ON_GROUND_KNOWN, vr::ON_GROUND, vr::HEIGHT_AVAILABLE];
+        let v = [known, on_ground, measured.is_some()];
+        assert_eq!(m.set("set", &b, &v, |x: bool| x), Status::Ok);
+        m.sample(0.0).height_above_runway_m
+    };
+    let mut m = mk(true);
+    let h = height(&mut m, runway_m + 30.0, true, false, None).expect("a derived height");
+    assert!((h - (h0 + 30.0)).abs() < 1e-9, "{h} vs {}", h0 + 30.0);
+    assert_eq!(height(&mut m, runway_m - 2.0, true, false, None), Some(h0));
+    assert_eq!(
+        height(&mut m, runway_m + 30.0, true, false, Some(12.5)),
+        Some(12.5)
+    );
+    assert_eq!(height(&mut m, runway_m + 1.0, true, true, None), None);
+    assert_eq!(height(&mut m, runway_m + 30.0, false, false, None), None);
+    // An implausible pressure altitude: the frame is invalid for it anyway.
+    assert!(height(&mut m, 1.0e6, true, false, None).is_some_and(f64::is_nan));
+    let mut off = mk(false);
+    assert_eq!(height(&mut off, runway_m + 30.0, true, false, None), None);
+}
