@@ -1,6 +1,8 @@
 //! Where the calibrated sigma of the full-braking mean comes from, on
 //! perturbed-file Monte Carlo landings: each correlated slot's mean over
-//! the phase (rms over runs), and the calibration's posterior per factor.
+//! the phase before the phase's averaging (rms over runs), and the
+//! calibration's posterior per factor; perturbed files drawn with the
+//! spoiler increment's own error.
 //! `cargo run --release -p integration-tests --example sigma_probe -- dry 20`
 use estimator::calibrate::{estimate_calibrated, CalibrationConfig, FactorKind};
 use estimator::Aircraft;
@@ -29,9 +31,9 @@ fn main() {
             .filter(|e| e.valid && e.time_s >= t0 && e.time_s <= t1)
             .collect();
         let n = ph.len() as f64;
-        for k in 0..slot_ss.len() {
+        for (k, ss) in slot_ss.iter_mut().enumerate() {
             let m = ph.iter().map(|e| e.mu_braking_parts.correlated[k]).sum::<f64>() / n;
-            slot_ss[k] += m * m;
+            *ss += m * m;
         }
         let ms = braking_mean_sigma(&r, &est);
         sig_ss += ms.sigma * ms.sigma;
@@ -52,9 +54,8 @@ fn main() {
             );
         }
         err_ss += (ms.mean - truth).powi(2);
-        for (j, k) in FactorKind::ALL.iter().enumerate() {
-            fac_ss[j] += c.covariance[j][j];
-            let _ = k;
+        for (j, ss) in fac_ss.iter_mut().enumerate() {
+            *ss += c.covariance[j][j];
         }
     }
     let rn = runs as f64;
@@ -73,8 +74,8 @@ fn main() {
         "thrust",
         "attitude res",
     ];
-    for k in 0..slot_ss.len() {
-        let v = (slot_ss[k] / rn).sqrt();
+    for (k, ss) in slot_ss.iter().enumerate() {
+        let v = (ss / rn).sqrt();
         if v > 0.0 {
             println!(
                 "  slot {k:2} {:>14}: {v:.4}",
