@@ -348,6 +348,12 @@ pub struct FmuSetup<'a> {
     /// calibration outputs after every step ([`FmuEstimator::calibration`]).
     /// An FMU without that parameter is refused with a message naming it.
     pub online_calibration: bool,
+    /// Set the FMU's `runway_pressure_altitude` (m) and its `_available`
+    /// flag: the runway's pressure altitude, from which the real-time
+    /// calibrator derives the approach's heights when no radio height is
+    /// recorded. An FMU without that parameter is refused with a message
+    /// naming it.
+    pub runway_pressure_altitude_m: Option<f64>,
 }
 
 /// The estimator behind the FMI API of the packaged FMU.
@@ -410,6 +416,18 @@ impl FmuEstimator {
         } else {
             None
         };
+        if let Some(palt) = setup.runway_pressure_altitude_m {
+            for name in ["runway_pressure_altitude", "runway_pressure_altitude_available"] {
+                if fmu.variable(name).is_err() {
+                    return Err(LoadError::Setup(format!(
+                        "{}: no parameter {name} (an FMU built before it? rebuild with `cargo xtask fmu`)",
+                        path.display()
+                    )));
+                }
+            }
+            fmu.set_real("runway_pressure_altitude", palt)?;
+            fmu.set_bool("runway_pressure_altitude_available", true)?;
+        }
         Ok(Self::initialize(
             fmu,
             path,

@@ -123,20 +123,31 @@ fn online_calibration_summary_carries_state_and_ground_roll_factors() {
     assert!(p.get("online_calibration").is_none());
     // The uncalibrated means the calibrated run reports are the plain run's
     // estimate (the FMU's *_uncalibrated outputs are the file as it is).
-    for (cal, plain_key) in [
-        ("mu_est_uncalibrated_mean_ground_roll", "mu_est_mean_ground_roll"),
+    // The calibrated run also sets the runway's pressure altitude, which
+    // gives the airborne frames a height (their ground effect): the frames
+    // whose filter window reaches back across touchdown differ a little, so
+    // the whole ground roll's mean agrees to 1e-3; full braking, a window
+    // and more after touchdown, to the last bits.
+    for (cal, plain_key, tol) in [
+        (
+            "mu_est_uncalibrated_mean_ground_roll",
+            "mu_est_mean_ground_roll",
+            1e-3,
+        ),
         (
             "mu_est_uncalibrated_mean_full_braking",
             "mu_est_mean_full_braking",
+            1e-12,
         ),
         (
             "mu_braking_est_uncalibrated_mean_full_braking",
             "mu_braking_est_mean_full_braking",
+            1e-12,
         ),
     ] {
         let a = c[cal].as_f64().unwrap_or_else(|| panic!("no {cal} in {c}"));
         let b = p[plain_key].as_f64().unwrap();
-        assert!((a - b).abs() <= 1e-12 * b.abs(), "{cal} {a} vs {plain_key} {b}");
+        assert!((a - b).abs() <= tol * b.abs(), "{cal} {a} vs {plain_key} {b}");
     }
     eprintln!(
         "full-braking mu: calibrated {}, uncalibrated {}",

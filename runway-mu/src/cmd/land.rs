@@ -159,7 +159,9 @@ pub struct LandArgs {
     /// calibrates the aircraft model on this flight in real time (fit on the approach and the free
     /// roll, frozen at brake application, the ground-roll factors applied to the braking estimate),
     /// and put the calibration state and the approach and ground-roll factors (value, sigma,
-    /// status) in the summary JSON under "online_calibration". Most useful with --approach.
+    /// status) in the summary JSON under "online_calibration". Most useful with --approach. The
+    /// FMU's runway_pressure_altitude is set to the scenario's field pressure altitude, so the
+    /// approach rows have heights (the simulator's recorder has no radio height).
     #[arg(long)]
     online_calibration: bool,
     /// Write a Rerun recording (.rrd) of truth vs estimate; open it with `rerun FILE`.
@@ -285,6 +287,11 @@ pub fn run(a: LandArgs) -> Result<(), String> {
         let setup = FmuSetup {
             aircraft_file: aircraft_file.as_deref(),
             online_calibration: a.online_calibration,
+            // The simulator's recorder has no radio height: the real-time
+            // calibrator's approach rows take their heights from the
+            // runway's pressure altitude, which the scenario knows (as an
+            // operator knows the field elevation and the QNH).
+            runway_pressure_altitude_m: a.online_calibration.then_some(scenario.runway.elevation_m),
         };
         fmu = Some(
             FmuEstimator::load_with(&path, version, &est_cfg, &setup, 0.0)
