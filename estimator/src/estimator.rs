@@ -202,6 +202,62 @@ pub struct Estimator {
     /// Main-gear braking force at full brake pressure (from the aircraft).
     brake_force_capacity_n: f64,
     euler_offset: [f64; 3],
+    /// The held airspeed and ground speed ([`HeldSpeed`]).
+    #[serde(default)]
+    held_speed: [HeldSpeed; 2],
+}
+
+/// The longest recorder interval a held speed is carried forward over (s).
+pub const MAX_HOLD_S: f64 = 2.0;
+
+/// A recorded speed, when it was first seen, and how long the previous
+/// value lasted. A frame-based recorder repeats a slow parameter's last
+/// sample until the next (Appendix M: the airspeed and ground speed once a
+/// second), so in the braking roll the held speed reads up to one
+/// interval's deceleration high, the drag too high and the braking mu low
+/// (-1.1 % on the simulator's dry landing, exact recorder). The estimator
+/// carries a repeated value forward by the along-runway acceleration the
+/// accelerometers and attitude measure, `v + a (t - t_first_seen)`: causal,
+/// no latency. Only over the recorder's own interval, learned from the
+/// channel (the previous value's duration, at most [`MAX_HOLD_S`]): a value
+/// that lasts longer (a constant, a stuck channel, a synthetic constant) is
+/// the recorded value again, and nothing changes for a channel that updates
+/// every frame. The airspeed is carried with the ground's acceleration (the
+/// wind taken as steady over one interval). Offline,
+/// [`crate::held::reconstruct_held`] interpolates instead and leaves nothing
+/// repeated.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct HeldSpeed {
+    bits: u64,
+    first_seen_s: f64,
+    /// The previous value's duration (s); 0 before one has been seen.
+    previous_s: f64,
+    seen: bool,
+}
+
+impl HeldSpeed {
+    /// The speed at `t_s` from the recorded `raw` and the acceleration.
+    fn carry(&mut self, raw: f64, t_s: f64, accel_mps2: f64) -> f64 {
+        if !self.seen || raw.to_bits() != self.bits {
+            let previous_s = if self.seen { t_s - self.first_seen_s } else { 0.0 };
+            *self = HeldSpeed {
+                bits: raw.to_bits(),
+                first_seen_s: t_s,
+                previous_s: if previous_s.is_finite() && previous_s <= MAX_HOLD_S {
+                    previous_s
+                } else {
+                    0.0
+                },
+                seen: true,
+            };
+        }
+        let age = t_s - self.first_seen_s;
+        if age > 0.0 && age < self.previous_s && accel_mps2.is_finite() {
+            (raw + accel_mps2 * age).max(0.0)
+        } else {
+            raw
+        }
+    }
 }
 
 impl Estimator {
@@ -265,6 +321,7 @@ impl Estimator {
             aero_height_on_ground_m,
             brake_force_capacity_n,
             euler_offset: [0.0; 3],
+            held_speed: [HeldSpeed::default(); 2],
         })
     }
 
@@ -314,6 +371,7 @@ impl Estimator {
         self.scratch.iter_mut().for_each(|v| *v = 0.0);
         self.last_raw_euler = None;
         self.euler_offset = [0.0; 3];
+        self.held_speed = [HeldSpeed::default(); 2];
     }
 
     /// Range and finiteness check of one sample; `false` means do not use it.
@@ -379,14 +437,29 @@ impl Estimator {
 
     fn channels(&mut self, s: &FdrSample) {
         let e = self.unwrap_euler(&s.attitude);
+        // The along-heading acceleration in the runway plane, from the
+        // specific force and gravity, for the held speeds.
+        let c_rb = self.config.runway.body_to_runway(&s.attitude);
+        let g_rwy = self.config.runway.runway_to_ned().inverse()
+            * Vec3::<crate::frames::Ned>::new(0.0, 0.0, crate::G0_MPS2);
+        let a_rwy = c_rb * s.specific_force_body_mps2 + g_rwy;
+        let x = c_rb * Vec3::<Body>::new(1.0, 0.0, 0.0);
+        let h = x.x().hypot(x.y());
+        let accel_along = if h > 0.0 {
+            (a_rwy.x() * x.x() + a_rwy.y() * x.y()) / h
+        } else {
+            f64::NAN
+        };
+        let tas = self.held_speed[0].carry(s.true_airspeed_mps, s.time_s, accel_along);
+        let gs = self.held_speed[1].carry(s.ground_speed_mps, s.time_s, accel_along);
         let c = &mut self.scratch;
         c[FX..FX + 3].copy_from_slice(&s.specific_force_body_mps2.to_array());
         c[ROLL..ROLL + 3].copy_from_slice(&e);
         c[P..P + 3].copy_from_slice(&s.body_rates_radps.unwrap_or_default().to_array());
         c[ALPHA] = s.alpha_rad;
         c[BETA] = s.beta_rad;
-        c[TAS] = s.true_airspeed_mps;
-        c[GS] = s.ground_speed_mps;
+        c[TAS] = tas;
+        c[GS] = gs;
         c[PALT] = s.pressure_altitude_m;
         c[OAT] = s.outside_air_temperature_k;
         let n_eng = self.aircraft.engines.len();

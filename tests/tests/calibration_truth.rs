@@ -98,36 +98,59 @@ fn calibration_with_the_correct_file_does_not_move_the_braking_mu_away_from_the_
     }
 }
 
-/// The held slow parameters (estimator::held): with an exact Appendix M
-/// recorder the held 1 Hz airspeed lags the braking roll's deceleration
-/// and biases the braking mu low (dry -1.9 %, wet -1.5 % against the
-/// truth's tyre mu); reconstructed, the correct file's remaining error is
-/// its own (-0.7 / -0.2 %). The check: reconstruction brings the estimate
-/// at least 0.5 pp closer to the truth on both.
+/// The held slow parameters: with an exact Appendix M recorder the held
+/// 1 Hz airspeed and ground speed lag the braking roll's deceleration and
+/// bias the braking mu low. Both remedies remove that: the estimator's own
+/// carry-forward of a repeated speed by the measured acceleration (real
+/// time, `Estimator`'s `HeldSpeed`) and the offline interpolation
+/// (`estimator::held`). The baseline is a hold neither can see: each
+/// repeated speed nudged by a different 1e-9 m/s, so no two frames repeat
+/// (dry about -1.9 %, wet -1.5 % against the truth's tyre mu). Checked:
+/// each remedy at least 0.5 pp closer to the truth than that baseline, and
+/// the two within 0.3 pp of each other.
 #[test]
-fn reconstructing_held_parameters_removes_the_hold_lag() {
+fn the_hold_lag_is_removed_in_real_time_and_offline() {
     use integration_tests::calibration::{approach_landing_exact_with_truth, braking_mean};
     let ac = Aircraft::default_bizjet();
     for surface in ["dry", "wet"] {
         let (sc, opts, r) = approach_landing_exact_with_truth(surface, 1);
         let cfg = runway_friction_sim::estimator_config(&ac, &sc, &opts).unwrap();
         let held: Vec<FdrSample> = r.frames.iter().map(|f| f.sample).collect();
+        let unseen: Vec<FdrSample> = held
+            .iter()
+            .enumerate()
+            .map(|(i, s)| {
+                let mut s = *s;
+                s.true_airspeed_mps += 1e-9 * i as f64;
+                s.ground_speed_mps += 1e-9 * i as f64;
+                s
+            })
+            .collect();
         let truth = integration_tests::calibration::truth_main_tyre_mu(&r);
         let err = |s: &[FdrSample]| {
             let e = estimator::estimate_offline(ac.clone(), cfg.clone(), s).unwrap();
             braking_mean(&r, &e).0 / truth - 1.0
         };
-        let (e_held, e_rec) = (err(&held), err(&offline_samples(&r)));
+        let (e_unseen, e_carried, e_rec) = (err(&unseen), err(&held), err(&offline_samples(&r)));
         eprintln!(
-            "{surface}: held {:+.2} %, reconstructed {:+.2} %",
-            100.0 * e_held,
+            "{surface}: hold unseen {:+.2} %, carried forward {:+.2} %, reconstructed {:+.2} %",
+            100.0 * e_unseen,
+            100.0 * e_carried,
             100.0 * e_rec
         );
+        for (what, e) in [("carried forward", e_carried), ("reconstructed", e_rec)] {
+            assert!(
+                e.abs() < e_unseen.abs() - 5e-3,
+                "{surface}: {what} {:+.2} % against the unseen hold's {:+.2} %",
+                100.0 * e,
+                100.0 * e_unseen
+            );
+        }
         assert!(
-            e_rec.abs() < e_held.abs() - 5e-3,
-            "{surface}: reconstructed {:+.2} % against held {:+.2} %",
-            100.0 * e_rec,
-            100.0 * e_held
+            (e_carried - e_rec).abs() < 3e-3,
+            "{surface}: carried {:+.2} % vs reconstructed {:+.2} %",
+            100.0 * e_carried,
+            100.0 * e_rec
         );
     }
 }
