@@ -112,6 +112,8 @@ fn landing(
     fdr.noise = noise;
     fdr.quantise = noise;
     fdr.bias = noise;
+    // A probe's knob (the aero_probe example, docs/estimator.md "Held slow
+    // parameters"): every channel sampled at most this often (s).
     if let Ok(v) = std::env::var("PROBE_INTERVAL_S") {
         let dt: f64 = v.parse().expect("PROBE_INTERVAL_S");
         for p in fdr.params_mut() {
