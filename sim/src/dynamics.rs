@@ -220,6 +220,27 @@ pub struct TruthSample {
     pub mass_kg: f64,
 }
 
+impl TruthSample {
+    /// The truth's aerodynamic state as the estimator's model takes it
+    /// (every input the estimator's build-up has, the elevator included;
+    /// the truth has no stabiliser): what the estimator's aircraft file
+    /// predicts at the simulator's own state, for comparing the two models.
+    pub fn estimator_aero_state(&self) -> estimator::aero::AeroState {
+        estimator::aero::AeroState {
+            alpha_rad: self.alpha_rad,
+            beta_rad: self.beta_rad,
+            true_airspeed_mps: self.true_airspeed_mps,
+            air_density_kg_m3: self.air_density_kg_m3,
+            flap_rad: self.flap_rad,
+            spoiler_fraction: self.spoiler_fraction,
+            body_rates_radps: self.body_rates_radps,
+            height_above_ground_m: self.aero_height_m,
+            elevator_rad: self.elevator_rad,
+            stabiliser_rad: 0.0,
+        }
+    }
+}
+
 /// Controls held over one integration step.
 #[derive(Clone, Copy, Debug, Default)]
 struct Controls {

@@ -14,18 +14,7 @@ fn main() {
     let mut last_bin = String::new();
     let (mut n, mut sl, mut sd, mut slt, mut sdt, mut sm, mut smt) = (0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     for t in r.truth.iter().step_by(10) {
-        let s = AeroState {
-            alpha_rad: t.alpha_rad,
-            beta_rad: t.beta_rad,
-            true_airspeed_mps: t.true_airspeed_mps,
-            air_density_kg_m3: t.air_density_kg_m3,
-            flap_rad: t.flap_rad,
-            spoiler_fraction: t.spoiler_fraction,
-            body_rates_radps: t.body_rates_radps,
-            height_above_ground_m: t.aero_height_m,
-            elevator_rad: t.elevator_rad,
-            stabiliser_rad: 0.0,
-        };
+        let s = t.estimator_aero_state();
         let w = aero_wrench(&ac, &s);
         let (ca, sa) = (t.alpha_rad.cos(), t.alpha_rad.sin());
         // Wind axes (beta ~ 0): drag = -(x cos a + z sin a), lift = -(z cos a - x sin a).

@@ -1244,15 +1244,7 @@ mod tests {
             let noise = 20.0 * (k as f64 * 2.39996).sin();
             rows.push(row(0, k, a, &t, noise));
         }
-        let f = fit(
-            &rows,
-            &[],
-            60_000.0,
-            2.0,
-            &CalibrationLimits::default(),
-            &PRIOR,
-            &UNCOUPLED,
-        );
+        let f = fit_uncoupled(&rows, &PRIOR);
         for j in [0, 1] {
             let r = &f.factors[j];
             assert_eq!(r.status, FactorStatus::Identified, "{}", r.name);
@@ -1269,6 +1261,20 @@ mod tests {
     }
 
     const UNCOUPLED: [f64; AIRBORNE_KINDS.len()] = [f64::INFINITY; AIRBORNE_KINDS.len()];
+
+    /// The fit of these tests: a 60 kN aircraft, 2 m chord, default limits,
+    /// the configurations uncoupled.
+    fn fit_uncoupled(rows: &[Row], prior: &[f64; NP]) -> Fit {
+        fit(
+            rows,
+            &[],
+            60_000.0,
+            2.0,
+            &CalibrationLimits::default(),
+            prior,
+            &UNCOUPLED,
+        )
+    }
 
     /// Approach rows that see only the approach's lift (parameter NF): the
     /// ground roll's lift (parameter 0) has no row of its own. Uncoupled it
@@ -1340,15 +1346,7 @@ mod tests {
             a[3] = -(800.0 + (k % 7) as f64) * 0.999; // thrust: nearly opposite to drag
             rows.push(row(0, k, a, &t, 0.0));
         }
-        let f = fit(
-            &rows,
-            &[],
-            60_000.0,
-            2.0,
-            &CalibrationLimits::default(),
-            &PRIOR,
-            &UNCOUPLED,
-        );
+        let f = fit_uncoupled(&rows, &PRIOR);
         // Only drag - thrust is determined (-0.1). The thrust's prior is
         // the tighter: the data do not narrow it, so it is kept, named with
         // the factor it cannot be told from, and the drag takes the
@@ -1374,15 +1372,7 @@ mod tests {
                 row(0, k, a, &t, 20.0 * (k as f64 * 2.39996).sin())
             })
             .collect();
-        let f = fit(
-            &rows,
-            &[],
-            60_000.0,
-            2.0,
-            &CalibrationLimits::default(),
-            &PRIOR,
-            &UNCOUPLED,
-        );
+        let f = fit_uncoupled(&rows, &PRIOR);
         assert_eq!(f.factors[0].status, FactorStatus::Identified);
         assert_eq!(f.factors[7].status, FactorStatus::PriorKept);
         assert_eq!(f.factors[7].value, 0.0);
@@ -1400,15 +1390,7 @@ mod tests {
         // (A file that declares its drag to +-50 %: the data dominate.)
         let mut wide = PRIOR;
         wide[1] = 0.5;
-        let f = fit(
-            &rows,
-            &[],
-            60_000.0,
-            2.0,
-            &CalibrationLimits::default(),
-            &wide,
-            &UNCOUPLED,
-        );
+        let f = fit_uncoupled(&rows, &wide);
         assert_eq!(f.factors[1].status, FactorStatus::AtBound);
         assert_eq!(f.factors[1].value, 2.0);
     }
