@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RunwayFriction" guid="{64c1b32e-ce81-0b54-ad68-92447a9e8c83}" description="Tyre-runway friction coefficient of a landing aircraft from flight-data-recorder parameters (force and moment equilibrium of the ground roll). The FMU keeps its own FDR frame clock (fdr_interval); communication steps may have any size up to one frame." generationTool="runway-friction-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RunwayFriction" guid="{9bf66111-9c7c-5109-21f7-d08b93f41872}" description="Tyre-runway friction coefficient of a landing aircraft from flight-data-recorder parameters (force and moment equilibrium of the ground roll). The FMU keeps its own FDR frame clock (fdr_interval); communication steps may have any size up to one frame." generationTool="runway-friction-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RunwayFriction" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -644,6 +644,30 @@
     <ScalarVariable name="runway_pressure_altitude_available" valueReference="146" description="True when runway_pressure_altitude is given: the approach&apos;s airborne frames without a measured height get one from the pressure altitude; false: they keep the aircraft file&apos;s on-ground value (and the real-time calibration uses no approach rows without height_above_runway_available)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="ground_roll_lift_scale" valueReference="147" description="Ground roll: lift scale (every CL term) in the ground configuration; the free roll does not see it, the approach&apos;s approach_lift_scale reaches it through the configuration coupling (one sigma 5 % apart); frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="ground_roll_lift_scale_sigma" valueReference="148" description="One-sigma uncertainty of ground_roll_lift_scale" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="ground_roll_lift_scale_status" valueReference="149" description="ground_roll_lift_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="ground_roll_pitch_trim" valueReference="150" description="Ground roll: pitching-moment trim added to cm0 in the ground configuration; from the approach&apos;s approach_pitch_trim through the configuration coupling (one sigma 0.008 apart); frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="ground_roll_pitch_trim_sigma" valueReference="151" description="One-sigma uncertainty of ground_roll_pitch_trim" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="ground_roll_pitch_trim_status" valueReference="152" description="ground_roll_pitch_trim: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -710,6 +734,12 @@
       <Unknown index="143"/>
       <Unknown index="144"/>
       <Unknown index="145"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="66"/>
@@ -775,6 +805,12 @@
       <Unknown index="143"/>
       <Unknown index="144"/>
       <Unknown index="145"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

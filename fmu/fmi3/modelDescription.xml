@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RunwayFriction" instantiationToken="{64c1b32e-ce81-0b54-ad68-92447a9e8c83}" description="Tyre-runway friction coefficient of a landing aircraft from flight-data-recorder parameters (force and moment equilibrium of the ground roll). The FMU keeps its own FDR frame clock (fdr_interval); communication steps may have any size up to one frame." generationTool="runway-friction-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RunwayFriction" instantiationToken="{9bf66111-9c7c-5109-21f7-d08b93f41872}" description="Tyre-runway friction coefficient of a landing aircraft from flight-data-recorder parameters (force and moment equilibrium of the ground roll). The FMU keeps its own FDR frame clock (fdr_interval); communication steps may have any size up to one frame." generationTool="runway-friction-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RunwayFriction" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -205,6 +205,12 @@
     <Float64 name="ground_roll_correction_sigma" valueReference="144" description="One-sigma uncertainty of ground_roll_correction, from the factors&apos; full covariance" causality="output" variability="discrete" initial="calculated" unit="N" displayUnit="kN"/>
     <Float64 name="runway_pressure_altitude" valueReference="145" description="Pressure altitude of the runway&apos;s touchdown zone (used when runway_pressure_altitude_available): an airborne frame (on_ground_known and on_ground false) without height_above_runway_available then has the height above the runway of the aircraft file&apos;s on-ground value plus max(0, pressure_altitude - runway_pressure_altitude): the approach&apos;s ground effect, and rows for the real-time calibration&apos;s approach fit. From the airport elevation and the QNH, or the recorder&apos;s on-ground pressure altitude at the same airport (docs/fmu.md, Real-time calibration); -1000 m to 6000 m covers every runway at any QNH" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="ft" min="-1000.0" max="6000.0" start="0.0"/>
     <Boolean name="runway_pressure_altitude_available" valueReference="146" description="True when runway_pressure_altitude is given: the approach&apos;s airborne frames without a measured height get one from the pressure altitude; false: they keep the aircraft file&apos;s on-ground value (and the real-time calibration uses no approach rows without height_above_runway_available)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="ground_roll_lift_scale" valueReference="147" description="Ground roll: lift scale (every CL term) in the ground configuration; the free roll does not see it, the approach&apos;s approach_lift_scale reaches it through the configuration coupling (one sigma 5 % apart); frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_lift_scale_sigma" valueReference="148" description="One-sigma uncertainty of ground_roll_lift_scale" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="ground_roll_lift_scale_status" valueReference="149" description="ground_roll_lift_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_pitch_trim" valueReference="150" description="Ground roll: pitching-moment trim added to cm0 in the ground configuration; from the approach&apos;s approach_pitch_trim through the configuration coupling (one sigma 0.008 apart); frozen at brake application and applied to the outputs from calibration_state = 3" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="ground_roll_pitch_trim_sigma" valueReference="151" description="One-sigma uncertainty of ground_roll_pitch_trim" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="ground_roll_pitch_trim_status" valueReference="152" description="ground_roll_pitch_trim: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="65"/>
@@ -270,6 +276,12 @@
     <Output valueReference="142"/>
     <Output valueReference="143"/>
     <Output valueReference="144"/>
+    <Output valueReference="147"/>
+    <Output valueReference="148"/>
+    <Output valueReference="149"/>
+    <Output valueReference="150"/>
+    <Output valueReference="151"/>
+    <Output valueReference="152"/>
     <InitialUnknown valueReference="65"/>
     <InitialUnknown valueReference="66"/>
     <InitialUnknown valueReference="67"/>
@@ -333,5 +345,11 @@
     <InitialUnknown valueReference="142"/>
     <InitialUnknown valueReference="143"/>
     <InitialUnknown valueReference="144"/>
+    <InitialUnknown valueReference="147"/>
+    <InitialUnknown valueReference="148"/>
+    <InitialUnknown valueReference="149"/>
+    <InitialUnknown valueReference="150"/>
+    <InitialUnknown valueReference="151"/>
+    <InitialUnknown valueReference="152"/>
   </ModelStructure>
 </fmiModelDescription>

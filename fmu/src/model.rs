@@ -1210,8 +1210,12 @@ impl Model {
         let Some(c) = self.calibrator.as_deref() else {
             int[vr::CALIBRATION_STATE as usize] = 0;
             for (base, kinds) in [
-                (vr::APPROACH_FACTORS, &vars::APPROACH_FACTORS),
-                (vr::GROUND_ROLL_FACTORS, &vars::GROUND_ROLL_FACTORS),
+                (vr::APPROACH_FACTORS, &vars::APPROACH_FACTORS[..]),
+                (vr::GROUND_ROLL_FACTORS, &vars::GROUND_ROLL_FACTORS[..]),
+                (
+                    vr::GROUND_ROLL_COUPLED_FACTORS,
+                    &vars::GROUND_ROLL_COUPLED_FACTORS[..],
+                ),
             ] {
                 for (i, k) in kinds.iter().enumerate() {
                     let v = (base + 3 * i as u32) as usize;
@@ -1227,8 +1231,17 @@ impl Model {
         let rep = c.report();
         int[vr::CALIBRATION_STATE as usize] = rep.state.code();
         for (base, kinds, fit) in [
-            (vr::APPROACH_FACTORS, &vars::APPROACH_FACTORS, &rep.approach),
-            (vr::GROUND_ROLL_FACTORS, &vars::GROUND_ROLL_FACTORS, &rep.ground),
+            (vr::APPROACH_FACTORS, &vars::APPROACH_FACTORS[..], &rep.approach),
+            (
+                vr::GROUND_ROLL_FACTORS,
+                &vars::GROUND_ROLL_FACTORS[..],
+                &rep.ground,
+            ),
+            (
+                vr::GROUND_ROLL_COUPLED_FACTORS,
+                &vars::GROUND_ROLL_COUPLED_FACTORS[..],
+                &rep.ground,
+            ),
         ] {
             for (i, k) in kinds.iter().enumerate() {
                 let v = (base + 3 * i as u32) as usize;

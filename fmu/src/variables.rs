@@ -435,6 +435,10 @@ pub mod vr {
     // the approach without a radio height (after everything else).
     pub const RUNWAY_PRESSURE_ALTITUDE: u32 = 145;
     pub const RUNWAY_PRESSURE_ALTITUDE_AVAILABLE: u32 = 146;
+    /// Per factor of [`super::GROUND_ROLL_COUPLED_FACTORS`]: value, sigma,
+    /// status (the ground roll's lift and trim, which reach it from the
+    /// approach through the configuration coupling).
+    pub const GROUND_ROLL_COUPLED_FACTORS: u32 = 147;
 }
 
 /// The approach (airborne) configuration's factors the FMU reports (value,
@@ -449,8 +453,15 @@ pub const APPROACH_FACTORS: [FactorKind; 6] = [
     FactorKind::AccelBiasZ,
 ];
 
+/// The ground roll's factors the free roll does not see, which the
+/// approach's reach through the configuration coupling (from
+/// [`vr::GROUND_ROLL_COUPLED_FACTORS`]): applied to the braking estimate
+/// like [`GROUND_ROLL_FACTORS`].
+pub const GROUND_ROLL_COUPLED_FACTORS: [FactorKind; 2] = [FactorKind::LiftScale, FactorKind::PitchTrim];
+
 /// The ground-roll factors (from [`vr::GROUND_ROLL_FACTORS`]): fitted on the
-/// free roll, frozen at brake application, applied to the braking estimate.
+/// free roll (and, through the configuration coupling, the approach),
+/// frozen at brake application, applied to the braking estimate.
 pub const GROUND_ROLL_FACTORS: [FactorKind; 6] = [
     FactorKind::DragScale,
     FactorKind::GroundDragScale,
@@ -665,6 +676,12 @@ pub const VARIABLES: &[Var] = &[
     // ---- added with issue 9: a height for the approach from the pressure altitude
     real(145, "runway_pressure_altitude", PAR, M, FT, 0.0, "Pressure altitude of the runway's touchdown zone (used when runway_pressure_altitude_available): an airborne frame (on_ground_known and on_ground false) without height_above_runway_available then has the height above the runway of the aircraft file's on-ground value plus max(0, pressure_altitude - runway_pressure_altitude): the approach's ground effect, and rows for the real-time calibration's approach fit. From the airport elevation and the QNH, or the recorder's on-ground pressure altitude at the same airport (docs/fmu.md, Real-time calibration); -1000 m to 6000 m covers every runway at any QNH").range(-1000.0, 6000.0),
     boolean(146, "runway_pressure_altitude_available", PAR, false, "True when runway_pressure_altitude is given: the approach's airborne frames without a measured height get one from the pressure altitude; false: they keep the aircraft file's on-ground value (and the real-time calibration uses no approach rows without height_above_runway_available)"),
+    real(147, "ground_roll_lift_scale", OUT, NONE, NONE, 0.0, "Ground roll: lift scale (every CL term) in the ground configuration; the free roll does not see it, the approach's approach_lift_scale reaches it through the configuration coupling (one sigma 5 % apart); frozen at brake application and applied to the outputs from calibration_state = 3"),
+    real(148, "ground_roll_lift_scale_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of ground_roll_lift_scale"),
+    integer(149, "ground_roll_lift_scale_status", OUT, 0, "ground_roll_lift_scale: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
+    real(150, "ground_roll_pitch_trim", OUT, NONE, NONE, 0.0, "Ground roll: pitching-moment trim added to cm0 in the ground configuration; from the approach's approach_pitch_trim through the configuration coupling (one sigma 0.008 apart); frozen at brake application and applied to the outputs from calibration_state = 3"),
+    real(151, "ground_roll_pitch_trim_sigma", OUT, NONE, NONE, 0.0, "One-sigma uncertainty of ground_roll_pitch_trim"),
+    integer(152, "ground_roll_pitch_trim_status", OUT, 0, "ground_roll_pitch_trim: 0 prior kept (not identified by this flight, or no data yet), 1 identified, 2 identified only in combination with another factor (posterior correlation above 0.9), 3 fitted outside its bounds and fixed at the bound"),
 ];
 
 /// Number of variables (and one more than the largest value reference).
@@ -684,7 +701,7 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
 
 /// Bump when the model's behaviour or its saved-state layout changes without
 /// a change to the table or the shipped aircraft file (both are hashed).
-pub const MODEL_REVISION: &str = "runway-friction-fmu model 6";
+pub const MODEL_REVISION: &str = "runway-friction-fmu model 7";
 
 const fn fnv1a(mut h: u64, bytes: &[u8]) -> u64 {
     let mut i = 0;

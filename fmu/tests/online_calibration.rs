@@ -379,8 +379,13 @@ fn run_fmu_on(l: &Landing, samples: &[FdrSample], online: bool, runway_palt_m: O
     }
     assert_eq!(m.enter_initialization_mode("enter"), Status::Ok);
     assert_eq!(m.exit_initialization_mode("exit"), Status::Ok);
-    let factor_vrs: Vec<u32> = (0..12)
-        .map(|i| if i < 6 { vr::APPROACH_FACTORS } else { vr::GROUND_ROLL_FACTORS - 18 } + 3 * i)
+    // The approach's six, the ground roll's six, then its two coupled ones.
+    let factor_vrs: Vec<u32> = (0..14)
+        .map(|i| match i {
+            0..6 => vr::APPROACH_FACTORS + 3 * i,
+            6..12 => vr::GROUND_ROLL_FACTORS + 3 * (i - 6),
+            _ => vr::GROUND_ROLL_COUPLED_FACTORS + 3 * (i - 12),
+        })
         .collect();
     let mut rows = Vec::new();
     COUNT.with(|n| n.set(0));
@@ -472,6 +477,12 @@ fn fmu_freezes_at_brake_application_and_outputs_the_calibrator() {
     for (i, k) in vars::GROUND_ROLL_FACTORS.iter().enumerate() {
         assert_eq!(f3[6 + i].0, set.get(*k), "{} output", k.name());
     }
+    // The lift and trim the approach hands the ground roll through the
+    // coupling are applied, and reported.
+    for (i, k) in vars::GROUND_ROLL_COUPLED_FACTORS.iter().enumerate() {
+        assert_eq!(f3[12 + i].0, set.get(*k), "{} output", k.name());
+    }
+    assert!(f3[12].0 != 1.0, "the coupled ground lift moved: {:?}", f3[12]);
     let braking: Vec<(&Row, &Estimate)> = rows
         .iter()
         .zip(&direct)
