@@ -170,12 +170,19 @@ fn run(input: &str, output: &str) -> Result<usize, String> {
         }
         vals.push(format!("{:?}", 0.0));
         vals.push(format!("{:?}", 0.0));
+        // Added with the configuration coupling (value references 147-152):
+        // the ground roll's lift and trim, at their a priori values.
+        for k in &vars::GROUND_ROLL_COUPLED_FACTORS {
+            vals.push(format!("{:?}", k.identity()));
+            vals.push(format!("{:?}", 0.0));
+            vals.push("0".into());
+        }
         out.push_str(&vals.join(","));
         out.push('\n');
         rows += 1;
     }
     // The columns written above follow the table's output order.
-    if outputs.len() != 9 + 7 + 3 + 1 + 2 + 3 + 36 + 2 {
+    if outputs.len() != 9 + 7 + 3 + 1 + 2 + 3 + 36 + 2 + 6 {
         return Err("the FMU output table changed; update examples/direct.rs".into());
     }
     std::fs::write(output, out).map_err(|e| format!("write {output}: {e}"))?;
