@@ -203,12 +203,14 @@ pub fn compare_with_truth(
     let samples = offline_samples(r);
     let plain = estimate_offline(ac.clone(), cfg.clone(), &samples).expect("estimate");
     let (calibration, _, calibrated) = estimate_calibrated(&ac, &cfg, &samples, cal).expect("calibrate");
+    let ((uncalibrated, uncalibrated_sigma), (calibrated, calibrated_sigma)) =
+        (braking_mean(r, &plain), braking_mean(r, &calibrated));
     TruthComparison {
         truth: truth_main_tyre_mu(r),
-        uncalibrated: braking_mean(r, &plain).0,
-        calibrated: braking_mean(r, &calibrated).0,
-        uncalibrated_sigma: braking_mean(r, &plain).1,
-        calibrated_sigma: braking_mean(r, &calibrated).1,
+        uncalibrated,
+        calibrated,
+        uncalibrated_sigma,
+        calibrated_sigma,
         calibration,
     }
 }
