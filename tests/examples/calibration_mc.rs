@@ -14,7 +14,9 @@
 //! `--threads 2`, `--free-roll S` touchdown to braking, default 4 s,
 //! `--transfer`: the approach's scales applied to the ground roll,
 //! `--spoiler`: the spoiler drag increment's own error drawn as well,
-//! `--uncoupled`: the approach's factors not carried to the ground roll).
+//! `--uncoupled`: the approach's factors not carried to the ground roll,
+//! `--ground-speed`: the accelerometer biases fitted on the ground speed
+//! too, `calibrate::kinematic`).
 
 use estimator::calibrate::CalibrationConfig;
 use integration_tests::calibration::{
@@ -48,6 +50,7 @@ fn main() {
     // The approach's lift, drag, thrust and trim applied to the ground roll.
     let mut cal = CalibrationConfig {
         airborne_to_ground: args.iter().any(|a| a == "--transfer"),
+        use_ground_speed: args.iter().any(|a| a == "--ground-speed"),
         ..CalibrationConfig::default()
     };
     // The configurations independent: the approach's factors reported only.

@@ -8,10 +8,17 @@
 //! (issue 9's goal: < 0.3 %). `--transfer` applies the approach's lift,
 //! drag, thrust and trim to the ground roll (the old single-configuration
 //! calibration, `CalibrationConfig::airborne_to_ground`) for comparison.
-//! `cargo run --release -p integration-tests --example calibration_truth -- [seeds] [--transfer]`
+//! `--exact` records without noise, quantisation or bias, `--no-bias`
+//! without the accelerometer biases (the change on the correct file taken
+//! apart: what calibration corrects of the recorder, and of the file).
+//! `--ground-speed` fits the accelerometer biases on the ground speed too
+//! (`calibrate::kinematic`).
+//! `cargo run --release -p integration-tests --example calibration_truth -- [seeds] [--transfer] [--exact | --no-bias] [--ground-speed]`
 
 use estimator::calibrate::CalibrationConfig;
-use integration_tests::calibration::{approach_landing_with_truth, compare_with_truth, describe};
+use integration_tests::calibration::{
+    approach_landing_with_truth_and_errors, compare_with_truth, describe, RecorderErrors,
+};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -21,8 +28,17 @@ fn main() {
         .map_or(3, |s| s.parse().expect("seeds: an integer"));
     let cal = CalibrationConfig {
         airborne_to_ground: args.iter().any(|a| a == "--transfer"),
+        use_ground_speed: args.iter().any(|a| a == "--ground-speed"),
         ..CalibrationConfig::default()
     };
+    let errors = if args.iter().any(|a| a == "--exact") {
+        RecorderErrors::None
+    } else if args.iter().any(|a| a == "--no-bias") {
+        RecorderErrors::NoiseAndQuantisation
+    } else {
+        RecorderErrors::All
+    };
+    println!("recorder errors: {errors:?}");
     println!("surface seed | truth main-tyre mu | uncalibrated (error) | calibrated (error) | change");
     for surface in ["dry", "wet", "snow-ice"] {
         let (mut eu, mut ec, mut wu, mut wc, mut wch) = (0.0, 0.0, 0.0f64, 0.0f64, 0.0f64);
@@ -30,7 +46,7 @@ fn main() {
         // not its own model: runs within 1 and 2 reported sigmas.
         let mut cover = [[0usize; 2]; 2];
         for seed in 1..=seeds {
-            let (sc, opts, r) = approach_landing_with_truth(surface, seed);
+            let (sc, opts, r) = approach_landing_with_truth_and_errors(surface, seed, errors);
             let c = compare_with_truth(&sc, &opts, &r, &cal);
             println!(
                 "{surface} {seed} | {:.4} | {:.4} ({:+.2} %) | {:.4} ({:+.2} %) | {:+.3} %",

@@ -91,16 +91,54 @@ pub fn approach_landing_with_free_roll(
     noise: bool,
     free_roll_s: Option<f64>,
 ) -> (Scenario, RunOptions, LandingResult) {
-    landing(surface, seed, noise, free_roll_s, true)
+    landing(
+        surface,
+        seed,
+        RecorderErrors::from_noise(noise),
+        free_roll_s,
+        true,
+    )
+}
+
+/// Which of the recorder's errors a landing draws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RecorderErrors {
+    /// Exact values at the Appendix M rates (no noise, quantisation, bias).
+    None,
+    /// Noise and quantisation, no accelerometer bias.
+    NoiseAndQuantisation,
+    /// Noise, quantisation and the declared accelerometer biases.
+    All,
+}
+
+impl RecorderErrors {
+    fn from_noise(noise: bool) -> Self {
+        if noise {
+            RecorderErrors::All
+        } else {
+            RecorderErrors::None
+        }
+    }
+}
+
+/// [`approach_landing_with_truth`] with the recorder's errors chosen.
+pub fn approach_landing_with_truth_and_errors(
+    surface: &str,
+    seed: u64,
+    errors: RecorderErrors,
+) -> (Scenario, RunOptions, LandingResult) {
+    landing(surface, seed, errors, None, true)
 }
 
 fn landing(
     surface: &str,
     seed: u64,
-    noise: bool,
+    errors: RecorderErrors,
     free_roll_s: Option<f64>,
     keep_truth: bool,
 ) -> (Scenario, RunOptions, LandingResult) {
+    let noise = errors != RecorderErrors::None;
+    let bias = errors == RecorderErrors::All;
     let ac = Aircraft::default_bizjet();
     let mut sc = Scenario::thesis(Surface::builtin(surface).expect("a built-in surface"));
     let mut approach = runway_friction_sim::autopilot::ApproachConfig::default();
@@ -111,7 +149,7 @@ fn landing(
     let mut fdr = FdrConfig::appendix_m();
     fdr.noise = noise;
     fdr.quantise = noise;
-    fdr.bias = noise;
+    fdr.bias = bias;
     // A probe's knob (the aero_probe example, docs/estimator.md "Held slow
     // parameters"): every channel sampled at most this often (s).
     if let Ok(v) = std::env::var("PROBE_INTERVAL_S") {
@@ -122,7 +160,7 @@ fn landing(
     }
     let (wind_seed, fdr_seed) = runway_friction_sim::batch::run_seeds(seed, 0);
     fdr.seed = fdr_seed;
-    if noise {
+    if bias {
         // Accelerometer biases as the aircraft file declares them
         // (`uncertainty.specific_force_bias_mps2`, one sigma 0.0196 m/s^2 =
         // 2 mg per axis): the Appendix M recorder's own specs carry none.
@@ -145,13 +183,13 @@ fn landing(
 /// [`approach_landing`] (noise on) keeping the simulator's truth frames,
 /// for [`truth_main_tyre_mu`].
 pub fn approach_landing_with_truth(surface: &str, seed: u64) -> (Scenario, RunOptions, LandingResult) {
-    landing(surface, seed, true, None, true)
+    landing(surface, seed, RecorderErrors::All, None, true)
 }
 
 /// [`approach_landing_with_truth`] with the recorder's noise, quantisation
 /// and bias off (the model's own error, alone).
 pub fn approach_landing_exact_with_truth(surface: &str, seed: u64) -> (Scenario, RunOptions, LandingResult) {
-    landing(surface, seed, false, None, true)
+    landing(surface, seed, RecorderErrors::None, None, true)
 }
 
 /// The truth's own main-gear tyre coefficient over full braking: the mains'

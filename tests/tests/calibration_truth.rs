@@ -154,3 +154,55 @@ fn the_hold_lag_is_removed_in_real_time_and_offline() {
         );
     }
 }
+
+/// The ground speed's rows (`calibrate::kinematic`, opt-in) on snow-ice
+/// landings, whose 25 s rolls give them the most: a ground run is found
+/// and enters the x bias's information; where the bias is identified its
+/// sigma is narrower than the prior; off by default; and over seeds 1-3
+/// the calibrated braking mu is closer to the truth's tyre mu with them
+/// (|error| summed 2.2 % against 2.9 % without: docs/estimator.md, "The
+/// ground speed", has the 20-landing figures per surface).
+#[test]
+fn the_ground_speed_rows_inform_the_along_runway_bias_on_a_long_roll() {
+    use estimator::calibrate::SegmentKind;
+    let cal = CalibrationConfig {
+        use_ground_speed: true,
+        ..CalibrationConfig::default()
+    };
+    let (mut sum_with, mut sum_without) = (0.0, 0.0);
+    for seed in 1..=3 {
+        let (sc, opts, r) = approach_landing_with_truth("snow-ice", seed);
+        let without = compare_with_truth(&sc, &opts, &r, &CalibrationConfig::default());
+        let with = compare_with_truth(&sc, &opts, &r, &cal);
+        eprintln!(
+            "snow-ice {seed}: uncalibrated {:+.2} %, calibrated {:+.2} % without the ground speed, {:+.2} % with\n   {}",
+            100.0 * with.uncalibrated_error(),
+            100.0 * without.calibrated_error(),
+            100.0 * with.calibrated_error(),
+            describe(&with.calibration)
+        );
+        assert!(without
+            .calibration
+            .segments
+            .iter()
+            .all(|s| s.kind != SegmentKind::GroundRun));
+        let run = with
+            .calibration
+            .segments
+            .iter()
+            .find(|s| s.kind == SegmentKind::GroundRun)
+            .expect("a ground run");
+        assert!(run.end_time_s - run.start_time_s > 20.0, "{run:?}");
+        let bx = with.calibration.factor(FactorKind::AccelBiasX);
+        assert!(bx.segments.contains(&SegmentKind::GroundRun), "{bx:?}");
+        if bx.status == FactorStatus::Identified {
+            assert!(bx.sigma.unwrap() < 0.8 * bx.prior_sigma, "{bx:?}");
+        }
+        sum_with += with.calibrated_error().abs();
+        sum_without += without.calibrated_error().abs();
+    }
+    assert!(
+        sum_with < sum_without,
+        "with {sum_with:.4} without {sum_without:.4}"
+    );
+}

@@ -393,13 +393,15 @@ fn kind_index(k: SegmentKind) -> usize {
         SegmentKind::Airborne => 0,
         SegmentKind::FreeRoll => 1,
         SegmentKind::Standing => 2,
+        SegmentKind::GroundRun => 3,
     }
 }
 
-const KINDS: [SegmentKind; 3] = [
+const KINDS: [SegmentKind; 4] = [
     SegmentKind::Airborne,
     SegmentKind::FreeRoll,
     SegmentKind::Standing,
+    SegmentKind::GroundRun,
 ];
 
 /// The sufficient statistics of a set of rows, per equation group, and
@@ -409,7 +411,7 @@ const KINDS: [SegmentKind; 3] = [
 pub struct Stats {
     pub groups: [GroupStats; NG],
     /// Per segment kind and group: sum a_j^2.
-    kind_aa: [[[f64; NP]; NG]; 3],
+    kind_aa: [[[f64; NP]; NG]; KINDS.len()],
     /// Frames (kept by the caller: a frame may give several rows).
     pub frames: usize,
     /// The configuration coupling: per [`AIRBORNE_KINDS`] entry, the
@@ -452,7 +454,7 @@ impl Stats {
     pub fn merge(&mut self, o: &Stats) {
         for g in 0..NG {
             self.groups[g].merge(&o.groups[g]);
-            for k in 0..3 {
+            for k in 0..KINDS.len() {
                 for j in 0..NP {
                     self.kind_aa[k][g][j] += o.kind_aa[k][g][j];
                 }
@@ -949,6 +951,8 @@ pub fn fit_stats(
     // times a chord for the moment), then the residuals' own.
     let mut sg = [0.01 * weight_n; NG];
     sg[2] *= chord_m;
+    // The ground speed's balance is in m/s: a priori its resolution.
+    sg[super::GROUND_SPEED_GROUP] = 0.3;
     let sg0 = sg;
     let mut infl = [1.0; NG];
     let mut last: Option<Solved> = None;

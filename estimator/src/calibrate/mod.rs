@@ -38,6 +38,7 @@
 
 pub mod factors;
 pub mod height;
+pub mod kinematic;
 pub mod lsq;
 pub mod online;
 pub mod segments;
@@ -94,6 +95,11 @@ pub struct CalibrationConfig {
     /// [`CalibrationConfig::airborne_to_ground`]. Default
     /// [`DEFAULT_CONFIGURATION_SIGMA`].
     pub configuration_sigma: [f64; lsq::AIRBORNE_KINDS.len()],
+    /// Use the ground runs' ground speed against the integrated specific
+    /// force for the accelerometer biases ([`kinematic`]; default false:
+    /// on the simulator's landings it moved snow-ice towards the truth and
+    /// dry and wet away from it, docs/estimator.md "The ground speed").
+    pub use_ground_speed: bool,
 }
 
 /// How far a file's error may differ between the approach and the ground
@@ -122,6 +128,7 @@ impl Default for CalibrationConfig {
             pitch_trim_prior_sigma: 0.02,
             airborne_to_ground: false,
             configuration_sigma: DEFAULT_CONFIGURATION_SIGMA,
+            use_ground_speed: false,
         }
     }
 }
@@ -200,14 +207,18 @@ impl Calibration {
 const _: () = assert!(lsq::NF <= crate::sample::N_CORRELATED - crate::sample::CALIBRATION_SLOT);
 
 /// Equation groups (each with its own residual variance).
-pub(crate) const GROUPS: [&str; 6] = [
+pub(crate) const GROUPS: [&str; 7] = [
     "airborne tyre force x (N)",
     "airborne tyre force z (N)",
     "airborne tyre moment y (N m)",
     "free-roll longitudinal force less rolling resistance (N)",
     "standing specific force along the heading x mass (N)",
     "standing specific force z plus g x mass (N)",
+    "ground speed less the integrated along-runway specific force (m/s)",
 ];
+
+/// The group of the ground runs' rows ([`kinematic`]).
+pub(crate) const GROUND_SPEED_GROUP: usize = 6;
 
 /// Position of `k` in [`FactorKind::ALL`].
 fn index(k: FactorKind) -> usize {
@@ -265,6 +276,18 @@ pub fn calibrate(
         segments.retain(|s| s.kind != SegmentKind::Airborne);
         notes.push("airborne segments not used: the angle of attack is not recorded (derived from pitch, valid on the ground only)".to_string());
     }
+    // The ground runs: the accelerometer's along-runway error from the
+    // ground speed (held samples reconstructed: a held speed lags by half
+    // its interval, which over a braking roll's changing deceleration would
+    // read as a bias).
+    let mut ground_speed_rows = Vec::new();
+    if cal.use_ground_speed {
+        let (reconstructed, _) = crate::held::reconstruct_held(samples);
+        let (runs, rows) = kinematic::ground_rows(config, &reconstructed, &prior);
+        segments.extend(runs);
+        segments.sort_by_key(|s| s.first);
+        ground_speed_rows = rows;
+    }
     let mut rows = Vec::new();
     if !dropped_airborne && segments.iter().all(|s| s.kind != SegmentKind::Airborne) {
         notes.push(if samples.iter().all(|s| s.on_ground.is_none()) {
@@ -293,6 +316,8 @@ pub fn calibrate(
             for f in seg.first..=seg.last {
                 let s = &samples[f];
                 match seg.kind {
+                    // Its rows come from `kinematic` (below).
+                    SegmentKind::GroundRun => {}
                     SegmentKind::Airborne => {
                         let q0 = air_quantities(&prior[f]);
                         for (c, q) in q0.iter().enumerate() {
@@ -366,6 +391,27 @@ pub fn calibrate(
                 }
             }
         }
+    }
+    // One row a second of each ground run; consecutive rows of a run get
+    // consecutive frame numbers (the least squares pairs them for the
+    // residual's lag-1 correlation), runs apart by a gap.
+    let mut pair_id = 0;
+    for k in &ground_speed_rows {
+        if k.seq == 0 {
+            pair_id += 2;
+        }
+        let mut a = [0.0; lsq::NP];
+        a[index(FactorKind::AccelBiasX)] = k.a_bias_x;
+        a[index(FactorKind::AccelBiasZ)] = k.a_bias_z;
+        rows.push(lsq::Row {
+            group: GROUND_SPEED_GROUP,
+            kind: SegmentKind::GroundRun,
+            frame: pair_id,
+            r0: k.r0,
+            a,
+            rr_sens: 0.0,
+        });
+        pair_id += 1;
     }
     let weight_n = aircraft.mass.mass_kg * crate::G0_MPS2;
     let prior_sigma = prior_sigmas(aircraft, cal);

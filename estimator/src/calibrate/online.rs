@@ -294,10 +294,11 @@ mod by_index {
     }
     pub mod segment {
         use super::*;
-        const ALL: [SegmentKind; 3] = [
+        const ALL: [SegmentKind; 4] = [
             SegmentKind::Airborne,
             SegmentKind::FreeRoll,
             SegmentKind::Standing,
+            SegmentKind::GroundRun,
         ];
         pub fn serialize<S: Serializer>(k: &Option<SegmentKind>, s: S) -> Result<S::Ok, S::Error> {
             match k {

@@ -46,6 +46,10 @@ pub enum SegmentKind {
     Airborne,
     FreeRoll,
     Standing,
+    /// On the ground and moving (free roll and braking alike): the ground
+    /// speed's change against the integrated specific force
+    /// ([`super::kinematic`]), no force model.
+    GroundRun,
 }
 
 impl SegmentKind {
@@ -54,6 +58,7 @@ impl SegmentKind {
             SegmentKind::Airborne => "airborne",
             SegmentKind::FreeRoll => "free_roll",
             SegmentKind::Standing => "standing",
+            SegmentKind::GroundRun => "ground_run",
         }
     }
 }
