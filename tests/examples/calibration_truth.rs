@@ -13,11 +13,14 @@
 //! apart: what calibration corrects of the recorder, and of the file).
 //! `--ground-speed` fits the accelerometer biases on the ground speed too
 //! (`calibrate::kinematic`).
-//! `cargo run --release -p integration-tests --example calibration_truth -- [seeds] [--transfer] [--exact | --no-bias] [--ground-speed]`
+//! `--truth-aero` gives the estimator the truth's own aerodynamic force and
+//! moment (`use_external_aero`): the model is then right, and what
+//! calibration changes is what it fits of the recorder.
+//! `cargo run --release -p integration-tests --example calibration_truth -- [seeds] [--transfer] [--exact | --no-bias] [--ground-speed] [--truth-aero]`
 
 use estimator::calibrate::CalibrationConfig;
 use integration_tests::calibration::{
-    approach_landing_with_truth_and_errors, compare_with_truth, describe, RecorderErrors,
+    approach_landing_with_truth_and_errors, compare_with_truth_model, describe, RecorderErrors,
 };
 
 fn main() {
@@ -26,11 +29,18 @@ fn main() {
         .get(1)
         .filter(|a| !a.starts_with("--"))
         .map_or(3, |s| s.parse().expect("seeds: an integer"));
-    let cal = CalibrationConfig {
+    let rr_sigma: Option<f64> = args
+        .iter()
+        .position(|a| a == "--rr-sigma")
+        .map(|i| args[i + 1].parse().expect("--rr-sigma: a number"));
+    let mut cal = CalibrationConfig {
         airborne_to_ground: args.iter().any(|a| a == "--transfer"),
         use_ground_speed: args.iter().any(|a| a == "--ground-speed"),
         ..CalibrationConfig::default()
     };
+    if let Some(x) = rr_sigma {
+        cal.rolling_resistance_sigma_fraction = x;
+    }
     let errors = if args.iter().any(|a| a == "--exact") {
         RecorderErrors::None
     } else if args.iter().any(|a| a == "--no-bias") {
@@ -38,7 +48,8 @@ fn main() {
     } else {
         RecorderErrors::All
     };
-    println!("recorder errors: {errors:?}");
+    let truth_aero = args.iter().any(|a| a == "--truth-aero");
+    println!("recorder errors: {errors:?}; the truth's own aerodynamics given: {truth_aero}");
     println!("surface seed | truth main-tyre mu | uncalibrated (error) | calibrated (error) | change");
     for surface in ["dry", "wet", "snow-ice"] {
         let (mut eu, mut ec, mut wu, mut wc, mut wch) = (0.0, 0.0, 0.0f64, 0.0f64, 0.0f64);
@@ -47,7 +58,7 @@ fn main() {
         let mut cover = [[0usize; 2]; 2];
         for seed in 1..=seeds {
             let (sc, opts, r) = approach_landing_with_truth_and_errors(surface, seed, errors);
-            let c = compare_with_truth(&sc, &opts, &r, &cal);
+            let c = compare_with_truth_model(&sc, &opts, &r, &cal, truth_aero);
             println!(
                 "{surface} {seed} | {:.4} | {:.4} ({:+.2} %) | {:.4} ({:+.2} %) | {:+.3} %",
                 c.truth,

@@ -236,9 +236,38 @@ pub fn compare_with_truth(
     r: &LandingResult,
     cal: &CalibrationConfig,
 ) -> TruthComparison {
+    compare_with_truth_model(sc, opts, r, cal, false)
+}
+
+/// [`compare_with_truth`]; with `truth_aero` the estimator is given the
+/// truth's own aerodynamic force and moment at each frame
+/// (`use_external_aero`): a model that is right, so that what calibration
+/// changes is what it fits of the recorder (thrust, biases, rolling
+/// resistance), not of the file's aerodynamics.
+pub fn compare_with_truth_model(
+    sc: &Scenario,
+    opts: &RunOptions,
+    r: &LandingResult,
+    cal: &CalibrationConfig,
+    truth_aero: bool,
+) -> TruthComparison {
     let ac = Aircraft::default_bizjet();
-    let cfg = estimator_config(&ac, sc, opts).expect("config");
-    let samples = offline_samples(r);
+    let mut cfg = estimator_config(&ac, sc, opts).expect("config");
+    let mut samples = offline_samples(r);
+    if truth_aero {
+        cfg.use_external_aero = true;
+        for s in &mut samples {
+            let i = r
+                .truth
+                .partition_point(|t| t.time_s < s.time_s)
+                .min(r.truth.len() - 1);
+            let t = &r.truth[i];
+            s.external_aero = Some(estimator::ExternalAero {
+                force_body_n: t.aero_force_body_n,
+                moment_body_n_m: t.aero_moment_body_n_m,
+            });
+        }
+    }
     let plain = estimate_offline(ac.clone(), cfg.clone(), &samples).expect("estimate");
     let (calibration, _, calibrated) = estimate_calibrated(&ac, &cfg, &samples, cal).expect("calibrate");
     let ((uncalibrated, uncalibrated_sigma), (calibrated, calibrated_sigma)) =

@@ -20,8 +20,9 @@
 //!   is not the approach's: dry and wet are 0.15-0.25 pp further from the
 //!   truth calibrated, snow-ice 0.5 pp closer, on the 60 landings of the
 //!   `calibration_truth` example), and changes it by less than 0.8 %
-//!   (issue 9 asks for 0.3 %: the worst over those 60 landings is 0.22 /
-//!   0.33 / 0.63 %: docs/estimator.md, "Self-calibration").
+//!   (issue 9 asks for 0.3 %: the worst over those 60 landings is 0.38 /
+//!   0.56 / 1.00 %, 0.22 / 0.33 / 0.63 % without the accelerometer biases:
+//!   docs/estimator.md, "What the change is made of").
 //!
 //! Debug build: three landings from a 400 ft approach.
 
