@@ -16,7 +16,9 @@
 //! `--truth-aero` gives the estimator the truth's own aerodynamic force and
 //! moment (`use_external_aero`): the model is then right, and what
 //! calibration changes is what it fits of the recorder.
-//! `cargo run --release -p integration-tests --example calibration_truth -- [seeds] [--transfer] [--exact | --no-bias] [--ground-speed] [--truth-aero]`
+//! `--rr-sigma X` sets the rolling-resistance nuisance's one sigma (a
+//! fraction of the file's, default 0.5).
+//! `cargo run --release -p integration-tests --example calibration_truth -- [seeds] [--transfer] [--exact | --no-bias] [--ground-speed] [--truth-aero] [--rr-sigma X]`
 
 use estimator::calibrate::CalibrationConfig;
 use integration_tests::calibration::{
@@ -29,10 +31,11 @@ fn main() {
         .get(1)
         .filter(|a| !a.starts_with("--"))
         .map_or(3, |s| s.parse().expect("seeds: an integer"));
-    let rr_sigma: Option<f64> = args
-        .iter()
-        .position(|a| a == "--rr-sigma")
-        .map(|i| args[i + 1].parse().expect("--rr-sigma: a number"));
+    let rr_sigma: Option<f64> = args.iter().position(|a| a == "--rr-sigma").map(|i| {
+        args.get(i + 1)
+            .and_then(|v| v.parse().ok())
+            .expect("--rr-sigma needs a number")
+    });
     let mut cal = CalibrationConfig {
         airborne_to_ground: args.iter().any(|a| a == "--transfer"),
         use_ground_speed: args.iter().any(|a| a == "--ground-speed"),
