@@ -46,10 +46,15 @@ pub struct EstimateOptions {
     /// --no-calibrate` turns it off). Where no factor is identified (no
     /// segment, or none that narrows the file's declared uncertainty) the
     /// a priori estimate is reported, and the report says so. The factors
-    /// are per configuration: the ground roll uses the free roll's and the
-    /// standing segments', the approach's are reported, not applied
+    /// are per configuration, coupled: the approach's inform the ground
+    /// roll's as far as a file's error carries over between them
     /// (docs/estimator.md, "Self-calibration").
     pub calibrate: bool,
+    /// Fit the accelerometer biases on the ground speed's change against
+    /// the integrated specific force as well (`runway-mu estimate
+    /// --ground-speed-bias`; default false: `CalibrationConfig::use_ground_speed`,
+    /// docs/estimator.md "The ground speed").
+    pub ground_speed_bias: bool,
 }
 
 impl Default for EstimateOptions {
@@ -61,6 +66,7 @@ impl Default for EstimateOptions {
             touchdown_distance_m: None,
             filter_window: None,
             calibrate: true,
+            ground_speed_bias: false,
         }
     }
 }
@@ -444,6 +450,7 @@ pub fn estimate_recording(
             .any(|i| i.input == "alpha" && i.source == "recorded");
         let cal = estimator::calibrate::CalibrationConfig {
             use_airborne: alpha_recorded,
+            use_ground_speed: options.ground_speed_bias,
             ..Default::default()
         };
         let (c, prior, calibrated) =

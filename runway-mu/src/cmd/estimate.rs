@@ -47,14 +47,17 @@ pub struct EstimateArgs {
     #[arg(long, value_name = "N")]
     pub filter_window: Option<usize>,
     /// Self-calibrate the aircraft model on the recording's airborne, free-roll and standing
-    /// segments (the default; kept for explicitness). The ground roll uses what the free roll
-    /// and standing segments identify; the approach's factors are reported, not applied
-    /// (docs/estimator.md, "Self-calibration").
+    /// segments (the default; kept for explicitness). The approach's factors inform the
+    /// ground roll's through the configuration coupling (docs/estimator.md, "Self-calibration").
     #[arg(long, conflicts_with = "no_calibrate")]
     pub calibrate: bool,
     /// Use the aircraft file as it is, without self-calibration.
     #[arg(long)]
     pub no_calibrate: bool,
+    /// Also fit the accelerometer biases on the ground runs' ground speed against the
+    /// integrated specific force (off by default: docs/estimator.md, "The ground speed").
+    #[arg(long, conflicts_with = "no_calibrate")]
+    pub ground_speed_bias: bool,
 }
 
 /// `FILE.csv` -> `FILE.map.toml`.
@@ -98,6 +101,7 @@ pub fn run(a: EstimateArgs) -> Result<(), String> {
         touchdown_distance_m: a.touchdown_distance,
         filter_window: a.filter_window,
         calibrate: !a.no_calibrate,
+        ground_speed_bias: a.ground_speed_bias,
     };
     let out = estimate_file(
         &a.fdr,
