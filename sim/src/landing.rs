@@ -138,7 +138,12 @@ impl LandingResult {
     /// wheel's rolling resistance). `None` without truth samples in that
     /// interval (run with `RunOptions::keep_truth`).
     pub fn truth_main_gear_mu_full_braking(&self) -> Option<f64> {
-        let (t0, t1) = (self.summary.full_braking_start_s, self.summary.full_braking_end_s);
+        self.truth_main_gear_mu_between(self.summary.full_braking_start_s, self.summary.full_braking_end_s)
+    }
+
+    /// [`Self::truth_main_gear_mu_full_braking`] over the truth frames from
+    /// `t0` to `t1` (s).
+    pub fn truth_main_gear_mu_between(&self, t0: f64, t1: f64) -> Option<f64> {
         let (friction_n, load_n) = self
             .truth
             .iter()

@@ -152,10 +152,17 @@ fn landing(
     fdr.bias = bias;
     // A probe's knob (the aero_probe example, docs/estimator.md "Held slow
     // parameters"): every channel sampled at most this often (s).
+    // `PROBE_CHANNELS`: only these (indices of `FdrConfig::parameters`,
+    // comma-separated).
     if let Ok(v) = std::env::var("PROBE_INTERVAL_S") {
         let dt: f64 = v.parse().expect("PROBE_INTERVAL_S");
-        for p in fdr.params_mut() {
-            p.interval_s = p.interval_s.min(dt);
+        let only: Option<Vec<usize>> = std::env::var("PROBE_CHANNELS")
+            .ok()
+            .map(|c| c.split(',').map(|i| i.parse().expect("PROBE_CHANNELS")).collect());
+        for (i, p) in fdr.params_mut().into_iter().enumerate() {
+            if only.as_ref().is_none_or(|o| o.contains(&i)) {
+                p.interval_s = p.interval_s.min(dt);
+            }
         }
     }
     let (wind_seed, fdr_seed) = runway_friction_sim::batch::run_seeds(seed, 0);
@@ -194,12 +201,41 @@ pub fn approach_landing_exact_with_truth(surface: &str, seed: u64) -> (Scenario,
 
 /// The truth's own main-gear tyre coefficient over full braking: the mains'
 /// longitudinal friction over their normal load, summed over the truth
-/// frames between the summary's full-braking start and end (the quantity
-/// the estimator's `mu_braking` measures: like against like). Needs a
-/// landing run with `keep_truth`.
+/// frames of [`braking_interval`] (the quantity the estimator's
+/// `mu_braking` measures, over the same interval: like against like).
+/// Needs a landing run with `keep_truth`.
 pub fn truth_main_tyre_mu(r: &LandingResult) -> f64 {
-    r.truth_main_gear_mu_full_braking()
+    let (t0, t1) = braking_interval(r);
+    r.truth_main_gear_mu_between(t0, t1)
         .expect("no truth frames in full braking (run with keep_truth)")
+}
+
+/// The interval both sides of a comparison average over: full braking
+/// (antiskid active under pilot braking) shrunk at both ends by the
+/// estimator's half window plus a frame. An estimate within half a window
+/// of brake application or release is smoothed over frames on both sides
+/// of it (the 1 s window's quadratic fit), so it is not a braking frame's
+/// estimate, and averaged with the rest it biased the mean towards the
+/// rolling level: -0.6 pp on the dry landing, and by an amount that
+/// depended on the accelerometer's sample rate (4 Hz held -0.57 %, 8 Hz
+/// -1.08 %; shrunk, +0.04 and -0.03 %: docs/estimator.md, "Against the
+/// truth").
+pub fn braking_interval(r: &LandingResult) -> (f64, f64) {
+    let dt = match r.frames.as_slice() {
+        [a, b, ..] => b.sample.time_s - a.sample.time_s,
+        _ => 0.0,
+    };
+    let cfg = estimator::EstimatorConfig {
+        sample_interval_s: dt,
+        ..estimator::EstimatorConfig::default()
+    };
+    let edge = cfg
+        .window_samples()
+        .map_or(0.0, |n| ((n - 1) / 2) as f64 * dt + dt);
+    (
+        r.summary.full_braking_start_s + edge,
+        r.summary.full_braking_end_s - edge,
+    )
 }
 
 /// The correct aircraft file on one landing kept with its truth: the mean
@@ -282,7 +318,7 @@ pub fn compare_with_truth_model(
     }
 }
 
-/// Mean `mu_braking` over the valid estimates in full braking, with the
+/// Mean `mu_braking` over the valid estimates of [`braking_interval`], with the
 /// sigma of that mean ([`mean_sigma`]: the correlated part kept, the noise
 /// averaged down) and, for comparison, the rules it replaces.
 pub fn braking_mean(r: &LandingResult, e: &[Estimate]) -> (f64, f64) {
@@ -292,7 +328,7 @@ pub fn braking_mean(r: &LandingResult, e: &[Estimate]) -> (f64, f64) {
 
 /// [`braking_mean`] in full.
 pub fn braking_mean_sigma(r: &LandingResult, e: &[Estimate]) -> MeanSigma {
-    let (t0, t1) = (r.summary.full_braking_start_s, r.summary.full_braking_end_s);
+    let (t0, t1) = braking_interval(r);
     mean_sigma(
         e.iter().filter(|e| e.valid && e.time_s >= t0 && e.time_s <= t1),
         Mu::Braking,

@@ -17,11 +17,11 @@
 //! - the coupled ground-roll lift moved towards the approach's;
 //! - against the truth, calibration moves the correct file's braking mu by
 //!   at most 0.5 percentage point more error (the file's ground-roll error
-//!   is not the approach's: dry and wet are 0.15-0.25 pp further from the
-//!   truth calibrated, snow-ice 0.5 pp closer, on the 60 landings of the
-//!   `calibration_truth` example), and changes it by less than 0.8 %
-//!   (issue 9 asks for 0.3 %: the worst over those 60 landings is 0.38 /
-//!   0.56 / 1.00 %, 0.22 / 0.33 / 0.63 % without the accelerometer biases:
+//!   is not the approach's: on the 60 landings of the `calibration_truth`
+//!   example wet is 0.2 pp further from the truth calibrated, dry 0.1 pp
+//!   and snow-ice 0.4 pp closer), and changes it by less than 0.8 %
+//!   (issue 9 asks for 0.3 %: the worst over those 60 landings is 0.37 /
+//!   0.55 / 0.98 %, 0.20 / 0.32 / 0.62 % without the accelerometer biases:
 //!   docs/estimator.md, "What the change is made of").
 //!
 //! Debug build: three landings from a 400 ft approach.
@@ -106,9 +106,14 @@ fn calibration_with_the_correct_file_does_not_move_the_braking_mu_away_from_the_
 /// time, `Estimator`'s `HeldSpeed`) and the offline interpolation
 /// (`estimator::held`). The baseline is a hold neither can see: each
 /// repeated speed nudged by a different 1e-9 m/s, so no two frames repeat
-/// (dry about -1.9 %, wet -1.5 % against the truth's tyre mu). Checked:
-/// each remedy at least 0.5 pp closer to the truth than that baseline, and
-/// the two within 0.3 pp of each other.
+/// (dry -1.42 %, wet -1.22 % against the truth's tyre mu over the braking
+/// interval). Checked: each remedy at least 0.5 pp closer to the truth than
+/// that baseline (carried forward -0.21 / -0.06 %, reconstructed +0.04 /
+/// +0.24 %), and the two within 0.4 pp of each other: the reconstruction
+/// places each sample half a frame before the first frame that shows it
+/// (where a recorder's sample falls on average), while the simulator's
+/// samples fall on the frame instants, so offline the speed leads by half a
+/// frame and the braking mu reads 0.25-0.3 pp higher than carried forward.
 #[test]
 fn the_hold_lag_is_removed_in_real_time_and_offline() {
     use integration_tests::calibration::{approach_landing_exact_with_truth, braking_mean};
@@ -148,7 +153,7 @@ fn the_hold_lag_is_removed_in_real_time_and_offline() {
             );
         }
         assert!(
-            (e_carried - e_rec).abs() < 3e-3,
+            (e_carried - e_rec).abs() < 4e-3,
             "{surface}: carried {:+.2} % vs reconstructed {:+.2} %",
             100.0 * e_carried,
             100.0 * e_rec
@@ -161,7 +166,7 @@ fn the_hold_lag_is_removed_in_real_time_and_offline() {
 /// and enters the x bias's information; where the bias is identified its
 /// sigma is narrower than the prior; off by default; and over seeds 1-3
 /// the calibrated braking mu is closer to the truth's tyre mu with them
-/// (|error| summed 2.2 % against 2.9 % without: docs/estimator.md, "The
+/// (|error| summed 2.3 % against 3.9 % without: docs/estimator.md, "The
 /// ground speed", has the 20-landing figures per surface).
 #[test]
 fn the_ground_speed_rows_inform_the_along_runway_bias_on_a_long_roll() {
