@@ -9,9 +9,10 @@
 //! roll the speed falls by up to 6 m/s every second, so the held airspeed
 //! reads about 2-3 m/s high, the drag 5-10 % high early in the roll, and
 //! the braking mu low: on the simulator's dry approach landing with an
-//! exact Appendix M recorder the estimate was 1.9 % below the truth's tyre
-//! mu, 1.5 % with every channel at the frame rate (`cargo run --release -p
-//! integration-tests --example aero_probe`).
+//! exact Appendix M recorder the estimate was 1.4 % below the truth's tyre
+//! mu over the braking interval with the hold, +0.04 % reconstructed
+//! (`cargo test -p integration-tests --test calibration_truth -- the_hold
+//! --nocapture`; docs/estimator.md, "Held slow parameters").
 //!
 //! [`reconstruct_held`] undoes the hold offline: for each channel of
 //! [`HELD_CHANNELS`], a new value is placed half a frame before the first
