@@ -1,5 +1,6 @@
 //! Monte Carlo of the self-calibration (issue 9's acceptance): landings from
-//! the approach on the simulator, recorder noise, quantisation and bias on,
+//! the approach on the simulator, recorder noise, quantisation and bias on
+//! (the pitch grid's origin drawn per landing: `calibration::landing`),
 //! each estimated with an aircraft file whose CL, CD, thrust and mass are
 //! all off at once (normal, sigma 13.5 %, bounded at +-27 %), with and
 //! without calibration. Reports per surface the worst-case and RMS change of

@@ -177,13 +177,34 @@ fn landing(
         fdr.lat_accel.bias = sigma_g * z();
         fdr.normal_accel.bias = sigma_g * z();
     }
+    // The pitch's quantisation grid at a random origin per landing: the
+    // recorder adds its noise, the harness quantises (below).
+    let pitch_grid = (noise && fdr.pitch.resolution > 0.0).then(|| {
+        let step_deg = fdr.pitch.resolution;
+        fdr.pitch.resolution = 0.0;
+        let origin_deg = step_deg * (uniform_stream(fdr_seed ^ 0x9a1d)() - 0.5);
+        (step_deg, origin_deg)
+    });
     let opts = RunOptions {
         fdr,
         seed: wind_seed,
         keep_truth,
         ..RunOptions::default()
     };
-    let r = run_landing(&ac, &sc, &opts, |_| {}).expect("the landing runs");
+    let mut r = run_landing(&ac, &sc, &opts, |_| {}).expect("the landing runs");
+    // Every landing of the Monte Carlo flies the same roll, so with the
+    // recorder's grid at 0 every run's pitch carries the same quantisation
+    // error, and a coverage count over runs would test one draw of it. The
+    // file's sigma claims a uniform error of unknown phase (attitude_rad,
+    // 0.5 deg / sqrt 12): what a fleet of landings whose attitudes differ by
+    // fractions of a degree (weight, trim, runway slope) gives. So the
+    // grid's origin is drawn per landing, uniform over one step.
+    if let Some((step_deg, origin_deg)) = pitch_grid {
+        for f in &mut r.frames {
+            let p = f.sample.attitude.pitch_rad.to_degrees() - origin_deg;
+            f.sample.attitude.pitch_rad = ((p / step_deg).round() * step_deg + origin_deg).to_radians();
+        }
+    }
     (sc, opts, r)
 }
 
@@ -432,14 +453,19 @@ pub fn offline_samples(r: &LandingResult) -> Vec<FdrSample> {
     estimator::held::reconstruct_held(&frames).0
 }
 
-/// Standard normal draws from a deterministic stream of `seed`.
-fn normal_stream(seed: u64) -> impl FnMut() -> f64 {
+/// Uniform draws on (0, 1) from a deterministic stream of `seed`.
+fn uniform_stream(seed: u64) -> impl FnMut() -> f64 {
     let mut state = seed;
     move || {
-        let mut uniform = || {
-            state = runway_friction_sim::batch::run_seeds(state, 7).0;
-            ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-        };
+        state = runway_friction_sim::batch::run_seeds(state, 7).0;
+        ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+}
+
+/// Standard normal draws from a deterministic stream of `seed`.
+fn normal_stream(seed: u64) -> impl FnMut() -> f64 {
+    let mut uniform = uniform_stream(seed);
+    move || {
         let (u1, u2) = (uniform(), uniform());
         (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
     }

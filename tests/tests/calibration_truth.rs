@@ -18,10 +18,10 @@
 //! - against the truth, calibration moves the correct file's braking mu by
 //!   at most 0.5 percentage point more error (the file's ground-roll error
 //!   is not the approach's: on the 60 landings of the `calibration_truth`
-//!   example wet is 0.2 pp further from the truth calibrated, dry 0.1 pp
-//!   and snow-ice 0.4 pp closer), and changes it by less than 0.8 %
-//!   (issue 9 asks for 0.3 %: the worst over those 60 landings is 0.37 /
-//!   0.55 / 0.98 %, 0.20 / 0.32 / 0.62 % without the accelerometer biases:
+//!   example dry and wet are 0.1-0.2 pp further from the truth calibrated,
+//!   snow-ice 0.4 pp closer), and changes it by less than 0.8 %
+//!   (issue 9 asks for 0.3 %: the worst over those 60 landings is 0.38 /
+//!   0.55 / 0.99 %, 0.21 / 0.32 / 0.64 % without the accelerometer biases:
 //!   docs/estimator.md, "What the change is made of").
 //!
 //! Debug build: three landings from a 400 ft approach.
@@ -166,7 +166,7 @@ fn the_hold_lag_is_removed_in_real_time_and_offline() {
 /// and enters the x bias's information; where the bias is identified its
 /// sigma is narrower than the prior; off by default; and over seeds 1-3
 /// the calibrated braking mu is closer to the truth's tyre mu with them
-/// (|error| summed 2.3 % against 3.9 % without: docs/estimator.md, "The
+/// (|error| summed 2.1 % against 3.6 % without: docs/estimator.md, "The
 /// ground speed", has the 20-landing figures per surface).
 #[test]
 fn the_ground_speed_rows_inform_the_along_runway_bias_on_a_long_roll() {
