@@ -198,7 +198,10 @@ fn landing(
     // file's sigma claims a uniform error of unknown phase (attitude_rad,
     // 0.5 deg / sqrt 12): what a fleet of landings whose attitudes differ by
     // fractions of a degree (weight, trim, runway slope) gives. So the
-    // grid's origin is drawn per landing, uniform over one step.
+    // grid's origin is drawn per landing, uniform over one step. (The
+    // run's own in-process estimates, `r.estimates` and the summary's
+    // estimated means, saw the pitch before this quantisation; the harness
+    // estimates offline from the frames.)
     if let Some((step_deg, origin_deg)) = pitch_grid {
         for f in &mut r.frames {
             let p = f.sample.attitude.pitch_rad.to_degrees() - origin_deg;

@@ -97,8 +97,11 @@ pub struct CalibrationConfig {
     pub configuration_sigma: [f64; lsq::AIRBORNE_KINDS.len()],
     /// Use the ground runs' ground speed against the integrated specific
     /// force for the accelerometer biases ([`kinematic`]; default false:
-    /// on the simulator's landings it moved snow-ice towards the truth and
-    /// dry and wet away from it, docs/estimator.md "The ground speed").
+    /// on the simulator's landings it halved the correct file's snow-ice
+    /// error and left dry and wet as they were, but with perturbed files
+    /// its bias traded against their drag and thrust and the snow-ice
+    /// worst case grew from 3.0 to 3.6 %: docs/estimator.md "The ground
+    /// speed").
     pub use_ground_speed: bool,
 }
 
