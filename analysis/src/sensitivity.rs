@@ -133,6 +133,7 @@ fn model_term(param: Param) -> Option<Uncertainty> {
         specific_force_bias_mps2: 0.0,
         lift_fraction: Some(0.0),
         drag_fraction: Some(0.0),
+        attitude_noise_rad: None,
     };
     match param {
         Param::Mass => u.mass_fraction = 1.0,

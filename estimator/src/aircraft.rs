@@ -322,6 +322,17 @@ pub struct Uncertainty {
     pub lift_fraction: Option<f64>,
     #[serde(default)]
     pub drag_fraction: Option<f64>,
+    /// The recorded attitude's own noise before its quantisation (rad, one
+    /// sigma: the attitude source's noise and the airframe's vibration).
+    /// It is the smoothed attitude noise term of `mu_sigma`, and it dithers
+    /// the quantisation: over a phase the resolution's error averages by
+    /// the noise's characteristic function at the steps' harmonics
+    /// ([`crate::uncertainty::quantisation_mean_factor`]; 0.67 of it left
+    /// for noise of a tenth of a step). Absent (older files): `attitude_rad`
+    /// stands for the noise as well and no dither is credited, the
+    /// conservative reading.
+    #[serde(default)]
+    pub attitude_noise_rad: Option<f64>,
 }
 
 fn default_bias_mps2() -> f64 {
@@ -334,6 +345,16 @@ impl Uncertainty {
     }
     pub fn drag_fraction(&self) -> f64 {
         self.drag_fraction.unwrap_or(self.aero_force_fraction)
+    }
+    /// The attitude noise of the smoothed-noise term: the declared
+    /// `attitude_noise_rad`, else `attitude_rad`.
+    pub fn attitude_noise(&self) -> f64 {
+        self.attitude_noise_rad.unwrap_or(self.attitude_rad)
+    }
+    /// The noise that dithers the attitude's quantisation: the declared
+    /// `attitude_noise_rad`, else none.
+    pub fn attitude_dither_rad(&self) -> f64 {
+        self.attitude_noise_rad.unwrap_or(0.0)
     }
 }
 
@@ -353,6 +374,7 @@ impl Default for Uncertainty {
             specific_force_bias_mps2: default_bias_mps2(),
             lift_fraction: None,
             drag_fraction: None,
+            attitude_noise_rad: None,
         }
     }
 }
@@ -777,6 +799,7 @@ impl Aircraft {
         non_negative!(u.specific_force_bias_mps2, "uncertainty.specific_force_bias_mps2");
         non_negative!(u.lift_fraction(), "uncertainty.lift_fraction");
         non_negative!(u.drag_fraction(), "uncertainty.drag_fraction");
+        non_negative!(u.attitude_noise(), "uncertainty.attitude_noise_rad");
         Ok(())
     }
 }

@@ -633,9 +633,12 @@ impl Estimator {
     /// - drag and lift (with side force and the aerodynamic moment) factors,
     ///   independent; thrust factor;
     /// - attitude relative to the runway, which rotates the tyre force
-    ///   between the runway plane and its normal: `(1 + mu^2) dtheta`, with
-    ///   `dtheta` the resolution (a bias within the window) and the smoothed
-    ///   noise, `attitude_rad sqrt(1 + g0^2)`.
+    ///   between the runway plane and its normal: `d_pitch` (the
+    ///   coefficients' derivatives by the pitch, about `1 + mu^2` for
+    ///   `mu_longitudinal` and `1 + mu_b^2 + N_nose / N_main` for
+    ///   `mu_braking`) times `dtheta`, the resolution (a bias within the
+    ///   window) and the smoothed noise, `attitude_noise_rad g0` (that
+    ///   noise `attitude_rad` when the file does not declare it).
     #[allow(clippy::too_many_arguments)]
     fn mu_sigmas(
         &self,
@@ -647,6 +650,7 @@ impl Estimator {
         aero: &Wrench,
         thrust: &Wrench,
         rotation: (&crate::frames::Rotation<Body, crate::frames::Runway>, f64, f64),
+        d_pitch: (f64, f64),
     ) -> (SigmaParts, SigmaParts) {
         let u = &self.aircraft.uncertainty;
         let (total_n, main_n, rr) = n;
@@ -707,7 +711,10 @@ impl Estimator {
                 effect(zero, Vec3::new(col[0], col[1], col[2]) * sigma_wdot),
             );
         }
-        slot(3, effect(f_cg * (mass_kg * u.mass_fraction), zero));
+        slot(
+            crate::sample::MASS_SLOT,
+            effect(f_cg * (mass_kg * u.mass_fraction), zero),
+        );
         // Drag along the air velocity; the rest of the force is lift and
         // side force.
         let alpha = self.value(ALPHA);
@@ -732,19 +739,17 @@ impl Estimator {
         // bias over a phase: the attitude changes by less than a
         // resolution step over seconds of ground roll) and its noise after
         // smoothing.
-        let rot = |m: f64, a: f64| (1.0 + m * m) * a;
-        slot(
-            crate::sample::ATTITUDE_SLOT,
-            (rot(mu, u.attitude_rad), rot(mu_b, u.attitude_rad)),
-        );
+        let rot = |a: f64| (d_pitch.0 * a, d_pitch.1 * a);
+        slot(crate::sample::ATTITUDE_SLOT, rot(u.attitude_rad));
         let x_rwy = *c_rb * Vec3::<Body>::new(1.0, 0.0, 0.0);
         let pitch_rwy = (-x_rwy.z()).clamp(-1.0, 1.0).asin();
         for p in [&mut pl, &mut pb] {
             p.attitude_pitch_rad = pitch_rwy;
             p.attitude_step_rad = 12f64.sqrt() * u.attitude_rad;
+            p.attitude_dither_rad = u.attitude_dither_rad();
         }
-        let att_noise = u.attitude_rad * smooth_gain;
-        sq(&mut noise, (rot(mu, att_noise), rot(mu_b, att_noise)));
+        let att_noise = u.attitude_noise() * smooth_gain;
+        sq(&mut noise, rot(att_noise));
         (pl.noise, pb.noise) = (noise.0.sqrt(), noise.1.sqrt());
         (pl.rate_noise, pb.rate_noise) = (rate.0.sqrt(), rate.1.sqrt());
         (pl, pb)
@@ -840,21 +845,14 @@ impl Estimator {
         let c_rb = self.config.runway.body_to_runway(&attitude);
         let x_rwy = c_rb * Vec3::<Body>::new(1.0, 0.0, 0.0);
         let (s_h, c_h) = x_rwy.y().atan2(x_rwy.x()).sin_cos();
-        let mut gear = [GearEstimate::default(); 3];
-        for (ge, fb) in gear.iter_mut().zip(body_forces.iter()) {
-            let fr = c_rb * *fb;
-            ge.force_runway_n = fr;
-            ge.normal_load_n = -fr.z();
-            ge.longitudinal_friction_n = -(fr.x() * c_h + fr.y() * s_h);
-            ge.lateral_friction_n = -fr.x() * s_h + fr.y() * c_h;
-        }
+        let gear = gears_on_runway(&c_rb, &body_forces);
         let total_n: f64 = gear.iter().map(|g| g.normal_load_n).sum();
         let long: f64 = gear.iter().map(|g| g.longitudinal_friction_n).sum();
         let lat: f64 = gear.iter().map(|g| g.lateral_friction_n).sum();
         let gs = self.value(GS);
         let nose = &ac.gear.nose.tyre;
-        let nose_rr =
-            (nose.rolling_resistance + nose.rolling_resistance_per_mps * gs) * gear[0].normal_load_n;
+        let rr = nose.rolling_resistance + nose.rolling_resistance_per_mps * gs;
+        let nose_rr = rr * gear[0].normal_load_n;
         let main_n = gear[1].normal_load_n + gear[2].normal_load_n;
 
         // Validity.
@@ -900,9 +898,25 @@ impl Estimator {
         let valid = status_bits == 0;
 
         let mu = if valid { long / total_n } else { 0.0 };
-        let rr = nose.rolling_resistance + nose.rolling_resistance_per_mps * gs;
         let mu_b = if valid { (long - nose_rr) / main_n } else { 0.0 };
         let (mu_parts, mu_braking_parts) = if valid {
+            // The coefficients' derivatives by the pitch: the same gear
+            // forces resolved with the pitch stepped (a pitch error moves
+            // every gear's normal load into its friction, the nose's too,
+            // so mu_braking over the mains' load moves by about
+            // (1 + mu_b^2 + N_nose / N_main) per radian, not 1 + mu_b^2).
+            let stepped = EulerAngles {
+                pitch_rad: attitude.pitch_rad + PITCH_STEP_RAD,
+                ..attitude
+            };
+            let g2 = gears_on_runway(&self.config.runway.body_to_runway(&stepped), &body_forces);
+            let total2: f64 = g2.iter().map(|g| g.normal_load_n).sum();
+            let long2: f64 = g2.iter().map(|g| g.longitudinal_friction_n).sum();
+            let main2 = g2[1].normal_load_n + g2[2].normal_load_n;
+            let d_pitch = (
+                (long2 / total2 - mu) / PITCH_STEP_RAD,
+                ((long2 - rr * g2[0].normal_load_n) / main2 - mu_b) / PITCH_STEP_RAD,
+            );
             self.mu_sigmas(
                 mu,
                 mu_b,
@@ -912,6 +926,7 @@ impl Estimator {
                 &aero,
                 &thrust,
                 (&c_rb, c_h, s_h),
+                d_pitch,
             )
         } else {
             (SigmaParts::default(), SigmaParts::default())
@@ -972,6 +987,30 @@ impl Estimator {
             body_angular_accel_radps2: if finite { omega_dot } else { Vec3::zero() },
         }
     }
+}
+
+/// The pitch step of the coefficients' pitch derivative (rad): small
+/// against the 0.5 deg resolution, large against rounding (forces of
+/// 1e5 N resolved to 1e-11 N).
+const PITCH_STEP_RAD: f64 = 1e-6;
+
+/// Each gear's body-axis force resolved on the runway: its normal load and
+/// its friction along and across the heading in the runway plane.
+fn gears_on_runway(
+    c_rb: &crate::frames::Rotation<Body, crate::frames::Runway>,
+    body_forces: &[Vec3<Body>; 3],
+) -> [GearEstimate; 3] {
+    let x_rwy = *c_rb * Vec3::<Body>::new(1.0, 0.0, 0.0);
+    let (s_h, c_h) = x_rwy.y().atan2(x_rwy.x()).sin_cos();
+    let mut gear = [GearEstimate::default(); 3];
+    for (ge, fb) in gear.iter_mut().zip(body_forces.iter()) {
+        let fr = *c_rb * *fb;
+        ge.force_runway_n = fr;
+        ge.normal_load_n = -fr.z();
+        ge.longitudinal_friction_n = -(fr.x() * c_h + fr.y() * s_h);
+        ge.lateral_friction_n = -fr.x() * s_h + fr.y() * c_h;
+    }
+    gear
 }
 
 /// Offline, zero-phase estimate of a whole recording: the same symmetric

@@ -186,6 +186,11 @@ pub const CALIBRATION_SLOT: usize = 8;
 /// moves ([`crate::uncertainty::mean_sigma`]).
 pub const ATTITUDE_SLOT: usize = 7;
 
+/// Slot of [`SigmaParts::correlated`] of the mass: the derivative at fixed
+/// factors from the estimator, the derivative through the calibration
+/// after [`crate::calibrate::estimate_calibrated`].
+pub const MASS_SLOT: usize = 3;
+
 /// One frame's sigma split by how it behaves over the frames of a phase
 /// (docs/estimator.md, "Sigma of a phase's mean"). The frame's sigma is
 /// `sqrt(|correlated|^2 + noise^2 + rate_noise^2)`.
@@ -224,6 +229,10 @@ pub struct SigmaParts {
     pub attitude_pitch_rad: f64,
     #[serde(default)]
     pub attitude_step_rad: f64,
+    /// The noise that dithers that quantisation (rad, one sigma; the file's
+    /// `attitude_noise_rad`, 0 when not declared).
+    #[serde(default)]
+    pub attitude_dither_rad: f64,
 }
 
 impl SigmaParts {

@@ -77,12 +77,13 @@ pub fn mean_sigma<'a>(estimates: impl IntoIterator<Item = &'a Estimate>, which: 
     let (mut sum, mut sum_sigma, mut noise2, mut rate) = (0.0, 0.0, 0.0, 0.0);
     let (mut tau, mut edge) = (0.0, 0.0);
     let mut corr = [0.0; N_CORRELATED];
-    let (mut pitch, mut pitch2, mut step) = (0.0, 0.0, 0.0);
+    let (mut pitch, mut pitch2, mut step, mut dither) = (0.0, 0.0, 0.0, 0.0);
     for e in estimates.into_iter().filter(|e| e.valid) {
         let (mu, p, sigma) = parts(e, which);
         pitch += p.attitude_pitch_rad;
         pitch2 += p.attitude_pitch_rad * p.attitude_pitch_rad;
         step += p.attitude_step_rad;
+        dither += p.attitude_dither_rad;
         n += 1;
         sum += mu;
         sum_sigma += sigma;
@@ -97,11 +98,11 @@ pub fn mean_sigma<'a>(estimates: impl IntoIterator<Item = &'a Estimate>, which: 
     }
     let nf = n as f64;
     // The attitude resolution averages as the pitch moves through its
-    // steps: Sheppard's correction takes the quantisation's own variance
-    // out of the recorded pitch's.
+    // steps and as its declared noise dithers them.
     let spread2 = (pitch2 / nf - (pitch / nf).powi(2)).max(0.0);
-    let step = step / nf;
-    corr[ATTITUDE_SLOT] *= quantisation_mean_factor((spread2 - step * step / 12.0).max(0.0).sqrt(), step);
+    let (step, dither) = (step / nf, dither / nf);
+    let signal = signal_spread(spread2, step, dither);
+    corr[ATTITUDE_SLOT] *= quantisation_mean_factor(signal, step, dither);
     let corr2: f64 = corr.iter().map(|c| (c / nf).powi(2)).sum();
     let tau = (tau / nf).max(1.0);
     let noise_var = noise2 / nf * (tau / nf).min(1.0);
@@ -120,6 +121,24 @@ pub fn mean_sigma<'a>(estimates: impl IntoIterator<Item = &'a Estimate>, which: 
     })
 }
 
+/// The spread of the signal itself (its standard deviation over the
+/// phase) from the quantised values' variance `var`: Sheppard's correction
+/// takes the quantisation's own `step^2 / 12` out. With noise before the
+/// quantiser the values also flip between neighbouring steps near a step
+/// boundary, and those flips alone give a variance of up to `step^2 / 4`
+/// (equal odds of the two steps) even for a constant signal; only what is
+/// above that (and above Sheppard's term plus the noise's variance) is
+/// taken as the signal's movement. The test of
+/// [`quantisation_mean_factor`] measures the rule.
+pub fn signal_spread(var: f64, step: f64, noise: f64) -> f64 {
+    let own = if noise > 0.0 {
+        (step * step / 12.0 + noise * noise).max(step * step / 4.0)
+    } else {
+        step * step / 12.0
+    };
+    (var - own).max(0.0).sqrt()
+}
+
 /// Terms of the Fourier series of the quantisation error in
 /// [`quantisation_mean_factor`] (the tail beyond is below 2 % of the sum).
 const QUANTISATION_TERMS: usize = 50;
@@ -127,7 +146,9 @@ const QUANTISATION_TERMS: usize = 50;
 /// The sigma of the mean quantisation error of a signal over a phase, as a
 /// fraction of one frame's (`step / sqrt 12`), for a signal whose values
 /// over the phase spread with standard deviation `spread` (same unit as
-/// `step`) and an unknown offset against the quantiser's steps (uniform).
+/// `step`), with white Gaussian noise of sigma `noise` added before the
+/// quantiser, and an unknown offset against the quantiser's steps
+/// (uniform).
 ///
 /// The error `q(x) - x` is a sawtooth of period `step`,
 /// `sum_k (step / (pi k)) (-1)^k sin(2 pi k x / step)`; over the phase each
@@ -138,22 +159,36 @@ const QUANTISATION_TERMS: usize = 50;
 /// `c_k = 1`) for one frame. `c_k` is taken as the larger of a Gaussian's,
 /// `exp(-2 pi^2 k^2 s^2 / step^2)`, and a uniform sweep's of the same
 /// spread, `|sinc(pi k sqrt(12) s / step)|`, whose tail decays slowly: the
-/// phase's distribution is neither. 1 for a constant signal (a bias), near
-/// 0 once the signal sweeps through a few steps. A step of 0 (nothing
+/// phase's distribution is neither. The noise is independent of the
+/// signal, so its characteristic function multiplies:
+/// `exp(-2 pi^2 k^2 noise^2 / step^2)` (the dither of Widrow's
+/// quantisation theorem). 1 for a constant signal (a bias) without noise,
+/// near 0 once the signal sweeps through a few steps. A step of 0 (nothing
 /// quantised) gives 1.
-pub fn quantisation_mean_factor(spread: f64, step: f64) -> f64 {
-    if !(step > 0.0 && spread.is_finite() && spread > 0.0) {
+pub fn quantisation_mean_factor(spread: f64, step: f64, noise: f64) -> f64 {
+    let finite = |v: f64| v.is_finite() && v > 0.0;
+    if !(step > 0.0 && (finite(spread) || finite(noise))) {
         return 1.0;
     }
-    let r = spread / step;
+    let gauss = |r: f64, k: f64| {
+        if finite(r) {
+            (-2.0 * std::f64::consts::PI.powi(2) * k * k * r * r).exp()
+        } else {
+            1.0
+        }
+    };
+    let (r, rn) = (spread / step, noise / step);
     let (mut num, mut den) = (0.0, 0.0);
     for k in 1..=QUANTISATION_TERMS {
         let k = k as f64;
         let w = 1.0 / (k * k);
-        let gauss = (-2.0 * std::f64::consts::PI.powi(2) * k * k * r * r).exp();
-        let x = std::f64::consts::PI * k * 12f64.sqrt() * r;
-        let sweep = (x.sin() / x).abs();
-        let c = gauss.max(sweep);
+        let sweep = if finite(r) {
+            let x = std::f64::consts::PI * k * 12f64.sqrt() * r;
+            (x.sin() / x).abs()
+        } else {
+            1.0
+        };
+        let c = gauss(r, k).max(sweep) * gauss(rn, k);
         num += w * c * c;
         den += w;
     }
@@ -165,37 +200,45 @@ mod tests {
 
     /// The factor against the quantisation it models: signals over a phase
     /// (constant, drifting, sweeping, noisy, narrow across a step
-    /// boundary), each quantised at 1000 offsets against the steps; the rms
-    /// over offsets of the phase's mean error, against the factor times one
-    /// frame's `step / sqrt 12`, with the spread taken as `mean_sigma`
-    /// takes it (the quantised values' standard deviation, less Sheppard's
-    /// `step^2 / 12`). It must not understate (at least 0.75 of the
-    /// observed) and must fall once the signal sweeps through steps.
+    /// boundary), some with Gaussian noise added before the quantiser (the
+    /// file's declared `attitude_noise_rad`), each quantised at 1000
+    /// offsets against the steps; the rms over offsets of the phase's mean
+    /// error, against the factor times one frame's `step / sqrt 12`, with
+    /// the spread taken as `mean_sigma` takes it ([`signal_spread`]). It must not understate (at least 0.75 of the
+    /// observed), must fall once the signal sweeps through steps, and with
+    /// declared noise on a nearly constant signal (the ground roll's pitch)
+    /// must not overstate by more than a quarter: without the dither the
+    /// factor there was 1, against 0.67 observed at a tenth of a step.
     #[test]
     fn quantisation_mean_factor_covers_the_averaged_quantisation_error() {
         let step = 0.5f64;
         let n = 60;
-        let shapes: Vec<(&str, Vec<f64>)> = vec![
-            ("constant", vec![0.0; n]),
+        let shapes: Vec<(&str, Vec<f64>, f64)> = vec![
+            ("constant", vec![0.0; n], 0.0),
             (
                 "drift of a quarter step",
                 (0..n).map(|i| 0.125 * i as f64 / n as f64).collect(),
+                0.0,
             ),
             (
                 "sweep of one step",
                 (0..n).map(|i| step * i as f64 / n as f64).collect(),
+                0.0,
             ),
             (
                 "sweep of two steps",
                 (0..n).map(|i| 2.0 * step * i as f64 / n as f64).collect(),
+                0.0,
             ),
             (
                 "sweep of three and a half",
                 (0..n).map(|i| 3.5 * step * i as f64 / n as f64).collect(),
+                0.0,
             ),
             (
                 "sinusoid of one step",
                 (0..n).map(|i| 0.5 * step * (0.3 * i as f64).sin()).collect(),
+                0.0,
             ),
             (
                 "noise of 0.3 step",
@@ -209,19 +252,60 @@ mod tests {
                             * 1.7
                     })
                     .collect(),
+                0.0,
+            ),
+            // Long phases, so that the noise's own average (the noise
+            // term's, which mean_sigma averages down separately) is small
+            // against the dithered bias the factor models.
+            (
+                "constant, declared noise of 0.1 step",
+                vec![0.0; 40 * n],
+                0.1 * step,
+            ),
+            (
+                "constant, declared noise of 0.2 step",
+                vec![0.0; 40 * n],
+                0.2 * step,
+            ),
+            (
+                "drift of a quarter step, declared noise of 0.1 step",
+                (0..40 * n).map(|i| 0.125 * i as f64 / (40 * n) as f64).collect(),
+                0.1 * step,
+            ),
+            (
+                "sweep of two steps, declared noise of 0.1 step",
+                (0..40 * n)
+                    .map(|i| 2.0 * step * i as f64 / (40 * n) as f64)
+                    .collect(),
+                0.1 * step,
             ),
         ];
-        for (name, x) in shapes {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut gauss = move || {
+            let mut u = || {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+            };
+            let (u1, u2) = (u(), u());
+            (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+        };
+        for (name, x, noise) in shapes {
             let (mut ss, mut factor) = (0.0, 0.0);
             let offsets = 1000;
             for o in 0..offsets {
                 let off = step * (o as f64 + 0.5) / offsets as f64;
-                let q: Vec<f64> = x.iter().map(|v| ((v + off) / step).round() * step).collect();
-                let mean_err = q.iter().zip(&x).map(|(q, v)| q - (v + off)).sum::<f64>() / n as f64;
+                let q: Vec<f64> = x
+                    .iter()
+                    .map(|v| ((v + off + noise * gauss()) / step).round() * step)
+                    .collect();
+                let len = x.len() as f64;
+                let mean_err = q.iter().zip(&x).map(|(q, v)| q - (v + off)).sum::<f64>() / len;
                 ss += mean_err * mean_err;
-                let m = q.iter().sum::<f64>() / n as f64;
-                let var = q.iter().map(|v| (v - m).powi(2)).sum::<f64>() / n as f64;
-                factor += quantisation_mean_factor((var - step * step / 12.0).max(0.0).sqrt(), step);
+                let m = q.iter().sum::<f64>() / len;
+                let var = q.iter().map(|v| (v - m).powi(2)).sum::<f64>() / len;
+                factor += quantisation_mean_factor(signal_spread(var, step, noise), step, noise);
             }
             let observed = (ss / offsets as f64).sqrt() / (step / 12f64.sqrt());
             let modelled = factor / offsets as f64;
@@ -233,9 +317,17 @@ mod tests {
             if name.starts_with("sweep of t") {
                 assert!(modelled < 0.3, "{name}: {modelled:.3}");
             }
+            if name.starts_with("constant, declared") {
+                assert!(
+                    modelled <= 1.25 * observed,
+                    "{name}: {modelled:.3} vs {observed:.3}"
+                );
+            }
         }
-        assert_eq!(quantisation_mean_factor(0.0, step), 1.0);
-        assert_eq!(quantisation_mean_factor(0.3, 0.0), 1.0);
+        assert_eq!(quantisation_mean_factor(0.0, step, 0.0), 1.0);
+        assert_eq!(quantisation_mean_factor(0.3, 0.0, 0.1), 1.0);
+        // Noise alone dithers.
+        assert!(quantisation_mean_factor(0.0, step, 0.1 * step) < 0.7);
     }
 
     use super::*;

@@ -79,13 +79,14 @@ fn mu_uncertainty_combines_smoothed_accelerometer_noise_and_attitude() {
     // 0.505382 / 62 762.56 * sqrt(1 + mu^2) = 6.1006e-4. The mass error
     // cancels exactly here (m fx = -mu m fz). Accelerometer bias 0.002 g,
     // not smoothed: 6400 * 0.0196133 / 62 762.56 * sqrt(1 + mu^2) =
-    // 2.0915e-3. Attitude 0.00252 rad, resolution plus smoothed noise:
-    // (1 + mu^2) * 0.00252 * sqrt(1 + 0.255411) = 3.0878e-3. The angular
-    // accelerations move load between gears, not the total. Together
-    // 3.7790e-3.
+    // 2.0915e-3. Attitude: resolution 0.00252 rad plus the file's
+    // attitude noise 0.000873 rad smoothed: (1 + mu^2) * hypot(0.00252,
+    // 0.000873 * 0.505382) = 2.7977e-3 (d mu / d pitch is 1 + mu^2 for
+    // the total load). The angular accelerations move load between
+    // gears, not the total. Together 3.5460e-3.
     let e = settle(still(-3.0, 0.0, 0.0), EstimatorConfig::default());
     assert!(
-        (e.mu_longitudinal_sigma - 3.779_003e-3).abs() < 1e-8,
+        (e.mu_longitudinal_sigma - 3.545_971e-3).abs() < 1e-8,
         "{}",
         e.mu_longitudinal_sigma
     );

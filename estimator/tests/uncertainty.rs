@@ -109,6 +109,7 @@ fn each_source_counts() {
         u.thrust_fraction = 0.0;
         u.mass_fraction = 0.0;
         u.attitude_rad = 0.0;
+        u.attitude_noise_rad = None;
         set(u);
         let mut est = Estimator::new(ac, cfg.clone()).unwrap();
         let mut e = Estimate::default();
@@ -121,7 +122,7 @@ fn each_source_counts() {
     let none = with(&|_| {});
     assert_eq!((none.mu_longitudinal_sigma, none.mu_braking_sigma), (0.0, 0.0));
     type Set = fn(&mut runway_friction_estimator::aircraft::Uncertainty);
-    let sources: [(&str, Set); 7] = [
+    let sources: [(&str, Set); 8] = [
         ("noise", |u| u.specific_force_mps2 = 0.01),
         ("bias", |u| u.specific_force_bias_mps2 = 0.02),
         ("lift", |u| u.lift_fraction = Some(0.05)),
@@ -129,11 +130,12 @@ fn each_source_counts() {
         ("thrust", |u| u.thrust_fraction = 0.05),
         ("mass", |u| u.mass_fraction = 0.01),
         ("attitude", |u| u.attitude_rad = 0.0025),
+        ("attitude noise", |u| u.attitude_noise_rad = Some(0.001)),
     ];
     for (name, set) in sources {
         let e = with(&set);
         assert!(
-            e.mu_longitudinal_sigma > 0.0 || name == "attitude" && e.mu_braking_sigma > 0.0,
+            e.mu_longitudinal_sigma > 0.0 || name.starts_with("attitude") && e.mu_braking_sigma > 0.0,
             "{name}"
         );
         assert!(e.mu_braking_sigma > 0.0, "{name}");
@@ -148,5 +150,63 @@ fn each_source_counts() {
         (e.mu_longitudinal_sigma - want).abs() < 1e-3 * want,
         "{} vs {want}",
         e.mu_longitudinal_sigma
+    );
+}
+
+/// The attitude terms are the coefficients' own derivatives by the pitch:
+/// the same frames with the pitch stepped move mu_longitudinal and
+/// mu_braking by the attitude slot's sensitivity (within 0.5 %). A pitch
+/// error moves every gear's normal load into its friction, the nose's
+/// too, so mu_braking (over the mains' load alone) moves by more than
+/// `1 + mu_b^2` per radian: by about `N / N_main` more. (The first form of
+/// the term was `1 + mu_b^2`, and on the simulator's landings understated
+/// the braking mean's attitude error by 15 %.)
+#[test]
+fn attitude_terms_are_the_pitch_derivatives() {
+    use runway_friction_estimator::sample::ATTITUDE_SLOT;
+    let case = Case::default();
+    let cfg = EstimatorConfig::default();
+    let b = build(&case, &cfg);
+    let e0 = run(&b, &cfg);
+    assert!(e0.valid);
+    let step = 1e-4;
+    let mut stepped = b.clone();
+    for s in &mut stepped.samples {
+        s.attitude.pitch_rad += step;
+    }
+    let e1 = run(&stepped, &cfg);
+    assert!(e1.valid);
+    let a = b.aircraft.uncertainty.attitude_rad;
+    for (name, d, slot, mu) in [
+        (
+            "mu_longitudinal",
+            (e1.mu_longitudinal - e0.mu_longitudinal) / step,
+            e0.mu_longitudinal_parts.correlated[ATTITUDE_SLOT],
+            e0.mu_longitudinal,
+        ),
+        (
+            "mu_braking",
+            (e1.mu_braking - e0.mu_braking) / step,
+            e0.mu_braking_parts.correlated[ATTITUDE_SLOT],
+            e0.mu_braking,
+        ),
+    ] {
+        eprintln!(
+            "{name}: d/dpitch {d:.4}, slot / attitude_rad {:.4}, 1 + mu^2 {:.4}",
+            slot / a,
+            1.0 + mu * mu
+        );
+        assert!(
+            (slot / a / d - 1.0).abs() < 5e-3,
+            "{name}: slot {:.4} vs {d:.4}",
+            slot / a
+        );
+    }
+    let nose_share = e0.gear[0].normal_load_n / e0.total_normal_load_n;
+    assert!(nose_share > 0.05, "the case loads the nose: {nose_share:.3}");
+    let d_b = e0.mu_braking_parts.correlated[ATTITUDE_SLOT] / a;
+    assert!(
+        d_b > (1.0 + e0.mu_braking.powi(2)) * (1.0 + 0.5 * nose_share),
+        "{d_b:.4}"
     );
 }

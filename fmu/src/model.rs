@@ -171,7 +171,7 @@ pub struct Snapshot {
 /// a bijection of the running hash, so any change confined to one byte (any
 /// single-bit flip) changes the checksum.
 pub const STATE_MAGIC: &[u8; 8] = b"RWFMUST\0";
-pub const STATE_FORMAT_VERSION: u32 = 5;
+pub const STATE_FORMAT_VERSION: u32 = 6;
 const STATE_HEADER: usize = 8 + 4 + 8;
 
 pub fn fnv1a64(bytes: &[u8]) -> u64 {

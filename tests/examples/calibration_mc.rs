@@ -17,7 +17,8 @@
 //! `--spoiler`: the spoiler drag increment's own error drawn as well,
 //! `--uncoupled`: the approach's factors not carried to the ground roll,
 //! `--ground-speed`: the accelerometer biases fitted on the ground speed
-//! too, `calibrate::kinematic`).
+//! too, `calibrate::kinematic`; `--csv PATH`: every run's perturbation,
+//! truth, estimates and sigmas, one row each).
 
 use estimator::calibrate::CalibrationConfig;
 use integration_tests::calibration::{
@@ -36,6 +37,40 @@ fn arg<T: std::str::FromStr>(args: &[String], name: &str, default: T) -> T {
     }
 }
 
+const CSV_HEADER: &str = "surface,run,cl,cd,thrust,mass,spoiler,declared_sigma,truth_tyre,nominal,nominal_calibrated,perturbed,perturbed_sigma,calibrated,calibrated_sigma,calibrated_sigma_correlated,calibrated_sigma_noise\n";
+
+/// One row per run ([`CSV_HEADER`]), appended to `path`.
+fn write_runs(path: &str, surface: &str, v: &[(usize, Outcome)]) {
+    use std::io::Write;
+    let mut f = std::fs::OpenOptions::new()
+        .append(true)
+        .open(path)
+        .unwrap_or_else(|e| panic!("{path}: {e}"));
+    for (i, o) in v {
+        let p = &o.perturbation;
+        writeln!(
+            f,
+            "{surface},{i},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            p.cl,
+            p.cd,
+            p.thrust,
+            p.mass,
+            p.spoiler,
+            p.declared_sigma,
+            o.truth_tyre,
+            o.nominal,
+            o.nominal_calibrated,
+            o.perturbed,
+            o.perturbed_mean.sigma,
+            o.calibrated,
+            o.calibrated_mean.sigma,
+            o.calibrated_mean.sigma_correlated,
+            o.calibrated_mean.sigma_noise
+        )
+        .unwrap_or_else(|e| panic!("{path}: {e}"));
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let runs: usize = arg(&args, "--runs", 200);
@@ -43,6 +78,15 @@ fn main() {
     let seed: u64 = arg(&args, "--seed", 9);
     let threads: usize = arg(&args, "--threads", 2);
     let surfaces: String = arg(&args, "--surfaces", "dry,wet,snow-ice".to_string());
+    // Every run's perturbation, truth, estimates and sigmas, one CSV row
+    // each (appended per surface; the file is started afresh).
+    let csv: Option<String> = args
+        .iter()
+        .position(|a| a == "--csv")
+        .map(|i| args.get(i + 1).expect("--csv needs a path").clone());
+    if let Some(path) = csv.as_ref() {
+        std::fs::write(path, CSV_HEADER).unwrap_or_else(|e| panic!("{path}: {e}"));
+    }
     // Touchdown to braking (s); 0 keeps the approach default (4 s).
     let free_roll_s: f64 = arg(&args, "--free-roll", 0.0);
     // The spoiler drag increment's own error drawn too (the file declares
@@ -84,6 +128,9 @@ fn main() {
         });
         let mut v = out.into_inner().unwrap();
         v.sort_by_key(|(i, _)| *i);
+        if let Some(path) = csv.as_ref() {
+            write_runs(path, surface, &v);
+        }
         let stats = |f: &dyn Fn(&Outcome) -> f64| {
             let x: Vec<f64> = v.iter().map(|(_, o)| f(o)).collect();
             let worst = x.iter().fold(0.0f64, |m, e| m.max(e.abs()));

@@ -23,12 +23,18 @@ pub struct Perturbation {
     /// follows the drag scale): the error the file's `[uncertainty]`
     /// declares for it (`ground_drag_scale`'s prior is the drag fraction).
     pub spoiler: f64,
+    /// The one sigma the perturbed file declares for its lift, drag,
+    /// thrust and mass: the standard deviation of the distribution the
+    /// factors were drawn from ([`draw_perturbation_with`]), or
+    /// [`DECLARED_SIGMA`] for a hand-made perturbation.
+    pub declared_sigma: f64,
 }
 
 /// The one-sigma the perturbed file declares for its lift, drag, thrust and
 /// mass in `[uncertainty]` (the experimenter knows how far off it may be; a
 /// file claiming the default 2-5 % while off by 25 % would make any sigma
-/// coverage meaningless).
+/// coverage meaningless). The hand-made perturbations' (single factors);
+/// a drawn one declares its distribution's ([`draw_perturbation_with`]).
 pub const DECLARED_SIGMA: f64 = 0.135;
 
 impl Perturbation {
@@ -38,6 +44,7 @@ impl Perturbation {
         thrust: 1.0,
         mass: 1.0,
         spoiler: 1.0,
+        declared_sigma: DECLARED_SIGMA,
     };
 
     pub fn aircraft(&self, ac: &Aircraft) -> Aircraft {
@@ -55,10 +62,11 @@ impl Perturbation {
         a.mass.mass_kg *= self.mass;
         if *self != Perturbation::NONE {
             let u = &mut a.uncertainty;
-            u.lift_fraction = Some(DECLARED_SIGMA);
-            u.drag_fraction = Some(DECLARED_SIGMA);
-            u.thrust_fraction = DECLARED_SIGMA;
-            u.mass_fraction = DECLARED_SIGMA;
+            let sd = self.declared_sigma;
+            u.lift_fraction = Some(sd);
+            u.drag_fraction = Some(sd);
+            u.thrust_fraction = sd;
+            u.mass_fraction = sd;
         }
         a
     }
@@ -474,9 +482,36 @@ fn normal_stream(seed: u64) -> impl FnMut() -> f64 {
     }
 }
 
+/// The standard deviation of a unit normal truncated to `[-k, k]`:
+/// `sqrt(1 - 2 k phi(k) / (2 Phi(k) - 1))`, by Simpson's rule over the
+/// density (0.880 at `k = 2`).
+pub fn truncated_normal_sd(k: f64) -> f64 {
+    let n = 2000;
+    let h = 2.0 * k / n as f64;
+    let (mut m0, mut m2) = (0.0, 0.0);
+    for i in 0..=n {
+        let z = -k + i as f64 * h;
+        let w = if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        let p = w * (-0.5 * z * z).exp();
+        m0 += p;
+        m2 += p * z * z;
+    }
+    (m2 / m0).sqrt()
+}
+
 /// A draw of the four factors, each `1 + e` with `e` normal (sigma
 /// `bound / 2`) truncated to `[-bound, bound]` (redrawn outside), from a
 /// deterministic stream of `seed`; the spoiler increment follows the drag.
+/// The file declares the truncated distribution's standard deviation,
+/// `bound / 2` times [`truncated_normal_sd`] of 2 (0.119 for the issue's
+/// +-27 %): declaring the untruncated `bound / 2` (0.135) overstated every
+/// factor's error by 14 %, and a sigma built on it over-covered.
 pub fn draw_perturbation(seed: u64, bound: f64) -> Perturbation {
     draw_perturbation_with(seed, bound, false)
 }
@@ -506,5 +541,6 @@ pub fn draw_perturbation_with(seed: u64, bound: f64, spoiler_independent: bool) 
         thrust,
         mass,
         spoiler: if spoiler_independent { e() } else { 1.0 },
+        declared_sigma: 0.5 * bound * truncated_normal_sd(2.0),
     }
 }

@@ -32,8 +32,42 @@
 
 use estimator::calibrate::{FactorKind, FactorStatus, SegmentKind};
 use integration_tests::calibration::{
-    approach_landing, describe, draw_perturbation_with, evaluate, Perturbation,
+    approach_landing, describe, draw_perturbation_with, evaluate, truncated_normal_sd, Perturbation,
 };
+
+/// The perturbed files declare the standard deviation of the distribution
+/// their factors are drawn from (a coverage count tests the sigma against
+/// that distribution): 4000 draws' sample standard deviation per factor
+/// against the declared one, within 5 % (the sampling error of a standard
+/// deviation from 4000 draws is 1.1 %; declaring the untruncated sigma is
+/// 14 % off), and the draws stay within the bound.
+#[test]
+fn perturbed_files_declare_the_spread_they_are_drawn_with() {
+    assert!((truncated_normal_sd(2.0) - 0.8796).abs() < 1e-4);
+    assert!((truncated_normal_sd(8.0) - 1.0).abs() < 1e-9);
+    let bound = 0.27;
+    let draws: Vec<Perturbation> = (0..4000)
+        .map(|i| draw_perturbation_with(i, bound, true))
+        .collect();
+    let declared = draws[0].declared_sigma;
+    for (name, f) in [
+        ("cl", (|p: &Perturbation| p.cl) as fn(&Perturbation) -> f64),
+        ("cd", |p| p.cd),
+        ("thrust", |p| p.thrust),
+        ("mass", |p| p.mass),
+        ("spoiler", |p| p.spoiler),
+    ] {
+        let x: Vec<f64> = draws.iter().map(f).collect();
+        let m = x.iter().sum::<f64>() / x.len() as f64;
+        let sd = (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (x.len() - 1) as f64).sqrt();
+        eprintln!("{name}: mean {m:.4}, sd {sd:.4}, declared {declared:.4}");
+        assert!(
+            (sd / declared - 1.0).abs() < 0.05,
+            "{name}: sd {sd:.4}, declared {declared:.4}"
+        );
+        assert!(x.iter().all(|v| (v - 1.0).abs() <= bound));
+    }
+}
 
 #[test]
 fn correct_and_perturbed_aircraft_files_on_a_wet_approach_landing() {
@@ -43,7 +77,7 @@ fn correct_and_perturbed_aircraft_files_on_a_wet_approach_landing() {
         cd: 1.2,
         thrust: 0.9,
         mass: 1.05,
-        spoiler: 1.0,
+        ..Perturbation::NONE
     };
     let o = evaluate(&sc, &opts, &r, p);
     eprintln!("{}", describe(&o.calibration));
@@ -168,5 +202,69 @@ fn small_monte_carlo_of_perturbed_files() {
         truth_within[1] as f64 >= 0.95 * nf - band(0.95),
         "{} of {n} within two sigmas of the truth",
         truth_within[1]
+    );
+}
+
+/// The calibrated sigma's mass term is the mass's effect through the
+/// calibration: a file and recording whose mass is 5 % off move the
+/// calibrated braking mean by what the mass slot predicts (its mean over
+/// full braking, scaled from the declared mass sigma to 5 %), within a
+/// quarter. At fixed factors (the estimator's own slot, which the
+/// calibrated sigma carried before) the prediction is under half of it on
+/// this landing (measured -0.00088, predicted -0.00091, at fixed factors
+/// -0.00042), and fails the same tolerance: the scales fitted with the
+/// wrong mass move the braking estimate as well.
+#[test]
+fn the_calibrated_mass_term_is_the_mass_effect_through_the_calibration() {
+    use estimator::calibrate::{estimate_calibrated, CalibrationConfig};
+    use estimator::sample::MASS_SLOT;
+    use integration_tests::calibration::{braking_interval, offline_samples};
+    let (sc, opts, r) = approach_landing("dry", 5, true);
+    let ac = estimator::Aircraft::default_bizjet();
+    let cfg = runway_friction_sim::estimator_config(&ac, &sc, &opts).unwrap();
+    let p = draw_perturbation_with(5, 0.27, true);
+    let (t0, t1) = braking_interval(&r);
+    let braking = |e: &[estimator::Estimate]| -> Vec<estimator::Estimate> {
+        e.iter()
+            .filter(|e| e.valid && e.time_s >= t0 && e.time_s <= t1)
+            .copied()
+            .collect()
+    };
+    let mean = |e: &[estimator::Estimate], f: &dyn Fn(&estimator::Estimate) -> f64| {
+        e.iter().map(f).sum::<f64>() / e.len() as f64
+    };
+    let cal = CalibrationConfig::default();
+    let run = |mass: f64| {
+        let mut pac = p.aircraft(&ac);
+        pac.mass.mass_kg *= mass;
+        let s: Vec<_> = p
+            .samples(&offline_samples(&r))
+            .into_iter()
+            .map(|x| estimator::FdrSample {
+                mass_kg: x.mass_kg * mass,
+                ..x
+            })
+            .collect();
+        let (_, prior, est) = estimate_calibrated(&pac, &cfg, &s, &cal).unwrap();
+        (braking(&prior), braking(&est), pac.uncertainty.mass_fraction)
+    };
+    let (prior, est, sigma_m) = run(1.0);
+    let (_, est_off, _) = run(1.05);
+    let actual = mean(&est_off, &|e| e.mu_braking) - mean(&est, &|e| e.mu_braking);
+    let per = 0.05 / sigma_m;
+    let predicted = mean(&est, &|e| e.mu_braking_parts.correlated[MASS_SLOT]) * per;
+    let fixed = mean(&prior, &|e| e.mu_braking_parts.correlated[MASS_SLOT]) * per;
+    eprintln!("mass +5 %: calibrated mean moves {actual:+.5}; mass term predicts {predicted:+.5}; at fixed factors {fixed:+.5}");
+    assert!(
+        actual.abs() > 2e-4,
+        "the mass error reaches the calibrated mean: {actual:+.5}"
+    );
+    assert!(
+        (actual - predicted).abs() < 0.25 * actual.abs(),
+        "actual {actual:+.5}, predicted {predicted:+.5}"
+    );
+    assert!(
+        (actual - fixed).abs() > 0.25 * actual.abs(),
+        "the landing does not tell the two apart: actual {actual:+.5}, at fixed factors {fixed:+.5}"
     );
 }

@@ -629,6 +629,7 @@ pub fn estimate_calibrated(
     cal: &CalibrationConfig,
 ) -> Result<(Calibration, Vec<Estimate>, Vec<Estimate>), ConfigError> {
     let (c, prior) = calibrate(aircraft, config, samples, cal)?;
+    let raw = samples;
     // The same airborne heights as the calibration's (the ground roll's
     // frames are unchanged by them).
     let filled = height::airborne_heights(samples, aircraft.aero_height_on_ground_m());
@@ -692,8 +693,53 @@ pub fn estimate_calibrated(
             e.mu_longitudinal_parts.correlated[slot] = if s0.is_finite() { s0 * scale } else { 0.0 };
             e.mu_braking_parts.correlated[slot] = if s1.is_finite() { s1 * scale } else { 0.0 };
         }
+    }
+    // The mass is not a factor: the scales are fitted with the recorded
+    // mass, so a mass error moves the fitted scales as well, and what
+    // reaches mu is its derivative through the calibration (a consider
+    // parameter of the fit), not the one at fixed factors that the
+    // estimator's mass slot holds. The whole calibration is redone with
+    // the mass stepped. On the simulator's perturbed-file landings the two
+    // differ in sign: +1e-4 per percent at fixed factors, -0.6e-4 (snow-ice)
+    // to -2e-4 (dry) through the calibration.
+    let mass = |m: &[FdrSample]| -> Vec<FdrSample> {
+        m.iter()
+            .map(|x| FdrSample {
+                mass_kg: x.mass_kg * (1.0 + MASS_STEP),
+                ..*x
+            })
+            .collect()
+    };
+    let mut ac_m = aircraft.clone();
+    ac_m.mass.mass_kg *= 1.0 + MASS_STEP;
+    let (c_m, _) = calibrate(&ac_m, config, &mass(raw), cal)?;
+    let run_m = estimate_offline(
+        c_m.aircraft(&ac_m, ext),
+        config.clone(),
+        &c_m.samples(&mass(samples)),
+    )?;
+    let sigma_m = aircraft.uncertainty.mass_fraction;
+    for (e, r) in est.iter_mut().zip(&run_m) {
+        if !e.valid {
+            continue;
+        }
+        let d = |a: f64, b: f64| {
+            let v = (b - a) / MASS_STEP * sigma_m;
+            if r.valid && v.is_finite() {
+                v
+            } else {
+                0.0
+            }
+        };
+        e.mu_longitudinal_parts.correlated[crate::sample::MASS_SLOT] =
+            d(e.mu_longitudinal, r.mu_longitudinal);
+        e.mu_braking_parts.correlated[crate::sample::MASS_SLOT] = d(e.mu_braking, r.mu_braking);
         e.mu_longitudinal_sigma = e.mu_longitudinal_parts.total();
         e.mu_braking_sigma = e.mu_braking_parts.total();
     }
     Ok((c, prior, est))
 }
+
+/// The relative mass step of the mass's derivative through the
+/// calibration ([`estimate_calibrated`]).
+const MASS_STEP: f64 = 0.01;

@@ -89,6 +89,7 @@ fn omega_dot(c: &Case, e2: &Vector3<f64>) -> Vector3<f64> {
     (body_rates(ep, edp) - body_rates(em, edm)) / (2.0 * h)
 }
 
+#[derive(Clone)]
 pub struct Built {
     pub aircraft: Aircraft,
     pub samples: Vec<FdrSample>,
