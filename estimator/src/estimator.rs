@@ -900,22 +900,18 @@ impl Estimator {
         let mu = if valid { long / total_n } else { 0.0 };
         let mu_b = if valid { (long - nose_rr) / main_n } else { 0.0 };
         let (mu_parts, mu_braking_parts) = if valid {
-            // The coefficients' derivatives by the pitch: the same gear
-            // forces resolved with the pitch stepped (a pitch error moves
-            // every gear's normal load into its friction, the nose's too,
-            // so mu_braking over the mains' load moves by about
-            // (1 + mu_b^2 + N_nose / N_main) per radian, not 1 + mu_b^2).
-            let stepped = EulerAngles {
-                pitch_rad: attitude.pitch_rad + PITCH_STEP_RAD,
-                ..attitude
-            };
-            let g2 = gears_on_runway(&self.config.runway.body_to_runway(&stepped), &body_forces);
-            let total2: f64 = g2.iter().map(|g| g.normal_load_n).sum();
-            let long2: f64 = g2.iter().map(|g| g.longitudinal_friction_n).sum();
-            let main2 = g2[1].normal_load_n + g2[2].normal_load_n;
+            // The coefficients' derivatives by the pitch (a pitch error
+            // moves every gear's normal load into its friction, the
+            // nose's too, so mu_braking over the mains' load moves by
+            // about (1 + mu_b^2 + N_nose / N_main) per radian, not
+            // 1 + mu_b^2).
+            let d = pitch_derivatives(&c_rb, attitude.roll_rad, &body_forces, &gear);
             let d_pitch = (
-                (long2 / total2 - mu) / PITCH_STEP_RAD,
-                ((long2 - rr * g2[0].normal_load_n) / main2 - mu_b) / PITCH_STEP_RAD,
+                (d.longitudinal_friction_n - mu * d.total_normal_load_n) / total_n,
+                (d.longitudinal_friction_n
+                    - rr * d.nose_normal_load_n
+                    - mu_b * (d.total_normal_load_n - d.nose_normal_load_n))
+                    / main_n,
             );
             self.mu_sigmas(
                 mu,
@@ -989,10 +985,56 @@ impl Estimator {
     }
 }
 
-/// The pitch step of the coefficients' pitch derivative (rad): small
-/// against the 0.5 deg resolution, large against rounding (forces of
-/// 1e5 N resolved to 1e-11 N).
-const PITCH_STEP_RAD: f64 = 1e-6;
+/// Derivatives by the pitch (per rad) of the gears' resolved loads.
+struct PitchDerivatives {
+    total_normal_load_n: f64,
+    nose_normal_load_n: f64,
+    longitudinal_friction_n: f64,
+}
+
+/// How [`gears_on_runway`]'s loads move with the recorded pitch, the body
+/// forces held. With the Euler attitude (yaw, pitch, roll) the body to
+/// runway rotation's derivative by the pitch is `C_rb [a x]`, `a = (0,
+/// cos roll, -sin roll)` the pitch axis in body axes, so each gear's
+/// runway force moves by `C_rb (a x f_b)` and the heading in the runway
+/// plane by the same rotation of the body x axis. Analytic, so the per-step
+/// cost is three cross products (`estimator/tests/uncertainty.rs` checks it
+/// against the pitch stepped in the frames).
+fn pitch_derivatives(
+    c_rb: &crate::frames::Rotation<Body, crate::frames::Runway>,
+    roll_rad: f64,
+    body_forces: &[Vec3<Body>; 3],
+    gear: &[GearEstimate; 3],
+) -> PitchDerivatives {
+    let (s_r, c_r) = roll_rad.sin_cos();
+    let axis = Vec3::<Body>::new(0.0, c_r, -s_r);
+    let e_x = Vec3::<Body>::new(1.0, 0.0, 0.0);
+    let x_rwy = *c_rb * e_x;
+    let dx_rwy = *c_rb * axis.cross(&e_x);
+    let (s_h, c_h) = x_rwy.y().atan2(x_rwy.x()).sin_cos();
+    let h2 = x_rwy.x() * x_rwy.x() + x_rwy.y() * x_rwy.y();
+    let dh = if h2 > 0.0 {
+        (x_rwy.x() * dx_rwy.y() - x_rwy.y() * dx_rwy.x()) / h2
+    } else {
+        0.0
+    };
+    let mut d = PitchDerivatives {
+        total_normal_load_n: 0.0,
+        nose_normal_load_n: 0.0,
+        longitudinal_friction_n: 0.0,
+    };
+    for (i, (fb, g)) in body_forces.iter().zip(gear).enumerate() {
+        let fr = g.force_runway_n;
+        let dfr = *c_rb * axis.cross(fb);
+        let dn = -dfr.z();
+        d.total_normal_load_n += dn;
+        if i == 0 {
+            d.nose_normal_load_n = dn;
+        }
+        d.longitudinal_friction_n += -(dfr.x() * c_h + dfr.y() * s_h) + dh * (fr.x() * s_h - fr.y() * c_h);
+    }
+    d
+}
 
 /// Each gear's body-axis force resolved on the runway: its normal load and
 /// its friction along and across the heading in the runway plane.

@@ -163,10 +163,26 @@ fn each_source_counts() {
 /// the braking mean's attitude error by 15 %.)
 #[test]
 fn attitude_terms_are_the_pitch_derivatives() {
+    attitude_terms_match(&Case::default(), true);
+    // Rolled 1.1 deg, 23 deg off the runway heading, pitching and rolling:
+    // the pitch axis is not the body y axis and the heading moves too.
+    attitude_terms_match(
+        &Case {
+            euler0: [0.02, 0.03, 0.4],
+            euler_rate: [0.01, -0.02, 0.005],
+            ..Case::default()
+        },
+        false,
+    );
+}
+
+fn attitude_terms_match(case: &Case, nose_check: bool) {
     use runway_friction_estimator::sample::ATTITUDE_SLOT;
-    let case = Case::default();
-    let cfg = EstimatorConfig::default();
-    let b = build(&case, &cfg);
+    let cfg = EstimatorConfig {
+        runway: case.runway,
+        ..EstimatorConfig::default()
+    };
+    let b = build(case, &cfg);
     let e0 = run(&b, &cfg);
     assert!(e0.valid);
     let step = 1e-4;
@@ -201,6 +217,9 @@ fn attitude_terms_are_the_pitch_derivatives() {
             "{name}: slot {:.4} vs {d:.4}",
             slot / a
         );
+    }
+    if !nose_check {
+        return;
     }
     let nose_share = e0.gear[0].normal_load_n / e0.total_normal_load_n;
     assert!(nose_share > 0.05, "the case loads the nose: {nose_share:.3}");
