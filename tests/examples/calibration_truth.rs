@@ -14,15 +14,17 @@
 //! `--ground-speed` fits the accelerometer biases on the ground speed too
 //! (`calibrate::kinematic`).
 //! `--truth-aero` gives the estimator the truth's own aerodynamic force and
-//! moment (`use_external_aero`): the model is then right, and what
-//! calibration changes is what it fits of the recorder.
+//! moment (`use_external_aero`), `--truth-thrust-line` the truth's engine
+//! geometry (its thrust line is 2.5 deg, the shipped file's 2.0 deg): with
+//! both the model is right, and what calibration changes is what it fits
+//! of the recorder.
 //! `--rr-sigma X` sets the rolling-resistance nuisance's one sigma (a
 //! fraction of the file's, default 0.5).
-//! `cargo run --release -p integration-tests --example calibration_truth -- [seeds] [--transfer] [--exact | --no-bias] [--ground-speed] [--truth-aero] [--rr-sigma X]`
+//! `cargo run --release -p integration-tests --example calibration_truth -- [seeds] [--transfer] [--exact | --no-bias] [--ground-speed] [--truth-aero] [--truth-thrust-line] [--rr-sigma X]`
 
 use estimator::calibrate::CalibrationConfig;
 use integration_tests::calibration::{
-    approach_landing_with_truth_and_errors, compare_with_truth_model, describe, RecorderErrors,
+    approach_landing_with_truth_and_errors, compare_with_truth_model, describe, RecorderErrors, TruthModel,
 };
 
 fn main() {
@@ -51,8 +53,11 @@ fn main() {
     } else {
         RecorderErrors::All
     };
-    let truth_aero = args.iter().any(|a| a == "--truth-aero");
-    println!("recorder errors: {errors:?}; the truth's own aerodynamics given: {truth_aero}");
+    let model = TruthModel {
+        aero: args.iter().any(|a| a == "--truth-aero"),
+        thrust_line: args.iter().any(|a| a == "--truth-thrust-line"),
+    };
+    println!("recorder errors: {errors:?}; of the truth's own model given: {model:?}");
     println!("surface seed | truth main-tyre mu | uncalibrated (error) | calibrated (error) | change");
     for surface in ["dry", "wet", "snow-ice"] {
         let (mut eu, mut ec, mut wu, mut wc, mut wch) = (0.0, 0.0, 0.0f64, 0.0f64, 0.0f64);
@@ -61,7 +66,7 @@ fn main() {
         let mut cover = [[0usize; 2]; 2];
         for seed in 1..=seeds {
             let (sc, opts, r) = approach_landing_with_truth_and_errors(surface, seed, errors);
-            let c = compare_with_truth_model(&sc, &opts, &r, &cal, truth_aero);
+            let c = compare_with_truth_model(&sc, &opts, &r, &cal, model);
             println!(
                 "{surface} {seed} | {:.4} | {:.4} ({:+.2} %) | {:.4} ({:+.2} %) | {:+.3} %",
                 c.truth,

@@ -304,22 +304,49 @@ pub fn compare_with_truth(
     r: &LandingResult,
     cal: &CalibrationConfig,
 ) -> TruthComparison {
-    compare_with_truth_model(sc, opts, r, cal, false)
+    compare_with_truth_model(sc, opts, r, cal, TruthModel::default())
 }
 
-/// [`compare_with_truth`]; with `truth_aero` the estimator is given the
-/// truth's own aerodynamic force and moment at each frame
-/// (`use_external_aero`): a model that is right, so that what calibration
-/// changes is what it fits of the recorder (thrust, biases, rolling
-/// resistance), not of the file's aerodynamics.
+/// How much of the truth's own model the estimator is given
+/// ([`compare_with_truth_model`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct TruthModel {
+    /// The truth's aerodynamic force and moment at each frame
+    /// (`use_external_aero`).
+    pub aero: bool,
+    /// The truth's engine geometry (position, incidence, toe) in the file:
+    /// the shipped file's thrust line is 2.0 deg, the truth's 2.5 deg.
+    pub thrust_line: bool,
+}
+
+/// [`compare_with_truth`] with parts of the truth's own model given
+/// ([`TruthModel`]): with both, a model that is right in its
+/// aerodynamics and its thrust geometry, so that what calibration changes
+/// is what it fits of the recorder (thrust, biases, rolling resistance) and
+/// of what is left (gear, tyres, mass properties), not of the file's
+/// aerodynamics.
 pub fn compare_with_truth_model(
     sc: &Scenario,
     opts: &RunOptions,
     r: &LandingResult,
     cal: &CalibrationConfig,
-    truth_aero: bool,
+    model: TruthModel,
 ) -> TruthComparison {
-    let ac = Aircraft::default_bizjet();
+    let mut ac = Aircraft::default_bizjet();
+    if model.thrust_line {
+        let truth = runway_friction_sim::truth::TruthAircraft::default_bizjet();
+        assert_eq!(
+            truth.engines.len(),
+            ac.engines.len(),
+            "the truth's engines against the file's"
+        );
+        for (e, t) in ac.engines.iter_mut().zip(&truth.engines) {
+            e.position_m = t.position_m;
+            e.incidence_rad = t.incidence_rad;
+            e.toe_rad = t.toe_rad;
+        }
+    }
+    let truth_aero = model.aero;
     let mut cfg = estimator_config(&ac, sc, opts).expect("config");
     let mut samples = offline_samples(r);
     if truth_aero {

@@ -22,15 +22,78 @@
 //!   snow-ice 0.4 pp closer), and changes it by less than 0.8 %
 //!   (issue 9 asks for 0.3 %: the worst over those 60 landings is 0.38 /
 //!   0.55 / 0.99 %, 0.21 / 0.32 / 0.64 % without the accelerometer biases:
-//!   docs/estimator.md, "What the change is made of").
+//!   docs/estimator.md, "What the change is made of"; the shipped file is
+//!   not the truth's model);
+//! - with a model that is the truth's (its aerodynamics and thrust line),
+//!   calibration changes the braking mu by under 0.3 % with the recorder's
+//!   noise and quantisation, under 0.1 % with an exact recorder
+//!   (`calibration_leaves_a_correct_model_alone`).
 //!
 //! Debug build: three landings from a 400 ft approach.
 
 use estimator::calibrate::{estimate_calibrated, CalibrationConfig, FactorKind, FactorStatus};
 use estimator::{Aircraft, FdrSample};
 use integration_tests::calibration::{
-    approach_landing_with_truth, compare_with_truth, describe, offline_samples,
+    approach_landing_with_truth, approach_landing_with_truth_and_errors, compare_with_truth,
+    compare_with_truth_model, describe, offline_samples, RecorderErrors, TruthModel,
 };
+
+/// Issue 9's "calibration changes the estimate by less than 0.3 % with the
+/// correct aircraft file", with a file that is correct: the truth's own
+/// aerodynamic force and moment at each frame and its engine geometry (the
+/// shipped file's thrust line is 2.0 deg, the truth's 2.5 deg, and the
+/// shipped aerodynamics are a fit within 2-5 %). Four noisy landings per
+/// surface, one exact. With an exact recorder calibration changes the braking mean by
+/// under 0.1 % (measured at most 0.02 / 0.01 / 0.04 % over 20 landings,
+/// `calibration_truth -- 20 --truth-aero --truth-thrust-line --exact`);
+/// with the recorder's noise and quantisation by under 0.3 % (at most 0.22
+/// / 0.25 / 0.29 % over 20). The check discriminates: with the shipped
+/// thrust line the exact case changes by up to 1.2 %, the thrust scale
+/// fitted to the thrust line's pitching moment on the approach. (With the
+/// recorder's 2 mg biases drawn as well the change is the biases'
+/// correction, up to 1.7 %, and the worst error falls from 3.8 to 2.1 % on
+/// snow-ice: that is what calibration is for.)
+#[test]
+fn calibration_leaves_a_correct_model_alone() {
+    let model = TruthModel {
+        aero: true,
+        thrust_line: true,
+    };
+    // The exact recorder draws nothing, so one landing per surface is all
+    // of them.
+    for (errors, limit, seeds) in [
+        (RecorderErrors::None, 1e-3, 1),
+        (RecorderErrors::NoiseAndQuantisation, 3e-3, 4),
+    ] {
+        for surface in ["dry", "wet", "snow-ice"] {
+            for seed in 1..=seeds {
+                let (sc, opts, r) = approach_landing_with_truth_and_errors(surface, seed, errors);
+                let c = compare_with_truth_model(&sc, &opts, &r, &CalibrationConfig::default(), model);
+                eprintln!(
+                    "{errors:?} {surface} {seed}: uncalibrated {:+.2} %, calibrated {:+.2} %, change {:+.3} %",
+                    100.0 * c.uncalibrated_error(),
+                    100.0 * c.calibrated_error(),
+                    100.0 * c.change()
+                );
+                assert!(
+                    c.change().abs() < limit,
+                    "{errors:?} {surface} {seed}: calibration changed a correct model by {:+.3} %\n   {}",
+                    100.0 * c.change(),
+                    describe(&c.calibration)
+                );
+            }
+        }
+    }
+    // The shipped thrust line, exact recorder: the check would fail.
+    let (sc, opts, r) = approach_landing_with_truth_and_errors("snow-ice", 1, RecorderErrors::None);
+    let shipped = TruthModel {
+        aero: true,
+        thrust_line: false,
+    };
+    let c = compare_with_truth_model(&sc, &opts, &r, &CalibrationConfig::default(), shipped);
+    eprintln!("shipped thrust line: change {:+.3} %", 100.0 * c.change());
+    assert!(c.change().abs() > 1e-3, "{:+.3} %", 100.0 * c.change());
+}
 
 #[test]
 fn calibration_with_the_correct_file_does_not_move_the_braking_mu_away_from_the_truth() {
