@@ -308,11 +308,14 @@ impl Perturbation {
         s.specific_force_body_mps2 = s.specific_force_body_mps2
             + self.bias
             + Vec3::new(rng.next(), rng.next(), rng.next()) * u.specific_force_mps2;
+        // The resolution's offset per run, the noise per frame as the file
+        // declares it (`attitude_noise_rad`, else `attitude_rad`).
         let a = s.attitude;
+        let n = u.attitude_noise();
         s.attitude = EulerAngles::new(
-            a.roll_rad + u.attitude_rad * rng.next(),
-            a.pitch_rad + self.pitch_offset_rad + u.attitude_rad * rng.next(),
-            a.yaw_rad + u.attitude_rad * rng.next(),
+            a.roll_rad + n * rng.next(),
+            a.pitch_rad + self.pitch_offset_rad + n * rng.next(),
+            a.yaw_rad + n * rng.next(),
         );
         s
     }
