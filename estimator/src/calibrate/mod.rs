@@ -700,8 +700,9 @@ pub fn estimate_calibrated(
     // parameter of the fit), not the one at fixed factors that the
     // estimator's mass slot holds. The whole calibration is redone with
     // the mass stepped. On the simulator's perturbed-file landings the two
-    // differ in sign: +1e-4 per percent at fixed factors, -0.6e-4 (snow-ice)
-    // to -2e-4 (dry) through the calibration.
+    // differ in size and can differ in sign (per percent of mass, +1e-4 at
+    // fixed factors against -0.6e-4 on snow-ice and -2e-4 on dry through
+    // the calibration; tests/tests/calibration.rs holds one).
     let mass = |m: &[FdrSample]| -> Vec<FdrSample> {
         m.iter()
             .map(|x| FdrSample {
