@@ -198,6 +198,21 @@ pub fn quantisation_mean_factor(spread: f64, step: f64, noise: f64) -> f64 {
 #[cfg(test)]
 mod tests {
 
+    /// Unit normal draws from a seeded LCG (Box-Muller): the tests' noise.
+    fn gaussian_stream(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            let mut u = || {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+            };
+            let (u1, u2) = (u(), u());
+            (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+        }
+    }
+
     /// The factor against the quantisation it models: signals over a phase
     /// (constant, drifting, sweeping, noisy, narrow across a step
     /// boundary), some with Gaussian noise added before the quantiser (the
@@ -280,17 +295,7 @@ mod tests {
                 0.1 * step,
             ),
         ];
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut gauss = move || {
-            let mut u = || {
-                state = state
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-            };
-            let (u1, u2) = (u(), u());
-            (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-        };
+        let mut gauss = gaussian_stream(0x2545_f491_4f6c_dd1d);
         for (name, x, noise) in shapes {
             let (mut ss, mut factor) = (0.0, 0.0);
             let offsets = 1000;
@@ -384,17 +389,7 @@ mod tests {
         let (k1, k2) = sg.derivative_mean_edge_frames();
         let frames = 40;
         let trials = 4000;
-        let mut state = 12345u64;
-        let mut gauss = || {
-            let mut u = || {
-                state = state
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-            };
-            let (u1, u2) = (u(), u());
-            (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-        };
+        let mut gauss = gaussian_stream(12345);
         let (mut ss0, mut ss1, mut ss2) = (0.0, 0.0, 0.0);
         for _ in 0..trials {
             let mut w = Window::new(n);
