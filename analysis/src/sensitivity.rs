@@ -134,6 +134,7 @@ fn model_term(param: Param) -> Option<Uncertainty> {
         lift_fraction: Some(0.0),
         drag_fraction: Some(0.0),
         attitude_noise_rad: None,
+        thrust_incidence_rad: 0.0,
     };
     match param {
         Param::Mass => u.mass_fraction = 1.0,

@@ -164,9 +164,60 @@ pub fn thrust_wrench(ac: &Aircraft, net_thrust_n: &[f64; MAX_ENGINES]) -> Wrench
     w
 }
 
+/// The derivative of [`thrust_wrench`] by a common error of every engine's
+/// thrust-line incidence (per rad): the derivative of
+/// [`Aircraft::engine_thrust_direction`], `(-sin i cos toe, -sin i sin
+/// toe, -cos i)`, times the thrust. For the calibration's thrust-line
+/// nuisance; allocation-free.
+pub fn thrust_wrench_incidence_derivative(ac: &Aircraft, net_thrust_n: &[f64; MAX_ENGINES]) -> Wrench {
+    let mut w = Wrench::default();
+    for (i, t) in net_thrust_n.iter().enumerate().take(ac.engines.len()) {
+        let e = &ac.engines[i];
+        let (si, ci) = e.incidence_rad.sin_cos();
+        let (st, ct) = e.toe_rad.sin_cos();
+        let f = Vec3::<Body>::new(-si * ct, -si * st, -ci) * *t;
+        w.force_n += f;
+        w.moment_n_m += ac.engine_position_from_cg(i).cross(&f);
+    }
+    w
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn incidence_derivative_matches_stepped_thrust_lines() {
+        let mut ac = Aircraft::default_bizjet();
+        ac.engines[1].toe_rad = 0.03;
+        let t = {
+            let mut t = [0.0; MAX_ENGINES];
+            t[0] = 9000.0;
+            t[1] = 7000.0;
+            t
+        };
+        let d = thrust_wrench_incidence_derivative(&ac, &t);
+        let h = 1e-6;
+        let mut stepped = ac.clone();
+        stepped.engines.iter_mut().for_each(|e| e.incidence_rad += h);
+        let (w0, w1) = (thrust_wrench(&ac, &t), thrust_wrench(&stepped, &t));
+        for k in 0..3 {
+            let fd = (w1.force_n.to_array()[k] - w0.force_n.to_array()[k]) / h;
+            let md = (w1.moment_n_m.to_array()[k] - w0.moment_n_m.to_array()[k]) / h;
+            assert!(
+                (fd - d.force_n.to_array()[k]).abs() < 1e-3 * (1.0 + fd.abs()),
+                "force {k}: {fd} vs {:?}",
+                d.force_n
+            );
+            assert!(
+                (md - d.moment_n_m.to_array()[k]).abs() < 1e-3 * (1.0 + md.abs()),
+                "moment {k}: {md} vs {:?}",
+                d.moment_n_m
+            );
+        }
+        // Nose-up incidence turns the thrust up (body -z): a negative z force.
+        assert!(d.force_n.z() < 0.0);
+    }
 
     #[test]
     fn wind_axes_at_positive_alpha_tilt_lift_forward() {

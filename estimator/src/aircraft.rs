@@ -333,6 +333,15 @@ pub struct Uncertainty {
     /// conservative reading.
     #[serde(default)]
     pub attitude_noise_rad: Option<f64>,
+    /// One sigma of the engines' thrust-line incidence (rad, a common error
+    /// of every engine's `incidence_rad`). The approach's pitching-moment
+    /// rows see the thrust through its moment arm; with the incidence
+    /// uncertain, its error is a nuisance of the self-calibration
+    /// (`calibrate::lsq`, beside the rolling resistance), so the moment
+    /// rows do not fit the thrust scale to a wrong thrust line. Default 0:
+    /// the geometry taken as exact (older files).
+    #[serde(default)]
+    pub thrust_incidence_rad: f64,
 }
 
 fn default_bias_mps2() -> f64 {
@@ -375,6 +384,7 @@ impl Default for Uncertainty {
             lift_fraction: None,
             drag_fraction: None,
             attitude_noise_rad: None,
+            thrust_incidence_rad: 0.0,
         }
     }
 }
@@ -800,6 +810,7 @@ impl Aircraft {
         non_negative!(u.lift_fraction(), "uncertainty.lift_fraction");
         non_negative!(u.drag_fraction(), "uncertainty.drag_fraction");
         non_negative!(u.attitude_noise(), "uncertainty.attitude_noise_rad");
+        non_negative!(u.thrust_incidence_rad, "uncertainty.thrust_incidence_rad");
         Ok(())
     }
 }

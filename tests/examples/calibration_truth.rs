@@ -18,9 +18,12 @@
 //! geometry (its thrust line is 2.5 deg, the shipped file's 2.0 deg): with
 //! both the model is right, and what calibration changes is what it fits
 //! of the recorder.
+//! `--incidence-sigma RAD` overrides the file's declared thrust-line sigma
+//! (`uncertainty.thrust_incidence_rad`, the calibration's thrust-line
+//! nuisance; 0 turns it off).
 //! `--rr-sigma X` sets the rolling-resistance nuisance's one sigma (a
 //! fraction of the file's, default 0.5).
-//! `cargo run --release -p integration-tests --example calibration_truth -- [seeds] [--transfer] [--exact | --no-bias] [--ground-speed] [--truth-aero] [--truth-thrust-line] [--rr-sigma X]`
+//! `cargo run --release -p integration-tests --example calibration_truth -- [seeds] [--transfer] [--exact | --no-bias] [--ground-speed] [--truth-aero] [--truth-thrust-line] [--incidence-sigma RAD] [--rr-sigma X]`
 
 use estimator::calibrate::CalibrationConfig;
 use integration_tests::calibration::{
@@ -56,6 +59,11 @@ fn main() {
     let model = TruthModel {
         aero: args.iter().any(|a| a == "--truth-aero"),
         thrust_line: args.iter().any(|a| a == "--truth-thrust-line"),
+        thrust_incidence_sigma_rad: args.iter().position(|a| a == "--incidence-sigma").map(|i| {
+            args.get(i + 1)
+                .and_then(|v| v.parse().ok())
+                .expect("--incidence-sigma needs a value (rad)")
+        }),
     };
     println!("recorder errors: {errors:?}; of the truth's own model given: {model:?}");
     println!("surface seed | truth main-tyre mu | uncalibrated (error) | calibrated (error) | change");

@@ -309,14 +309,18 @@ pub fn compare_with_truth(
 
 /// How much of the truth's own model the estimator is given
 /// ([`compare_with_truth_model`]).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct TruthModel {
     /// The truth's aerodynamic force and moment at each frame
     /// (`use_external_aero`).
     pub aero: bool,
-    /// The truth's engine geometry (position, incidence, toe) in the file:
-    /// the shipped file's thrust line is 2.0 deg, the truth's 2.5 deg.
+    /// The truth's engine geometry (position, incidence, toe) in the file,
+    /// declared exact (`thrust_incidence_rad` 0): the shipped file's thrust
+    /// line is 2.0 deg, the truth's 2.5 deg.
     pub thrust_line: bool,
+    /// Overrides the file's declared thrust-line sigma
+    /// (`uncertainty.thrust_incidence_rad`).
+    pub thrust_incidence_sigma_rad: Option<f64>,
 }
 
 /// [`compare_with_truth`] with parts of the truth's own model given
@@ -345,6 +349,12 @@ pub fn compare_with_truth_model(
             e.incidence_rad = t.incidence_rad;
             e.toe_rad = t.toe_rad;
         }
+        // The truth's geometry is known exactly: the file declares no
+        // thrust-line uncertainty (the shipped file declares 0.5 deg).
+        ac.uncertainty.thrust_incidence_rad = 0.0;
+    }
+    if let Some(sigma) = model.thrust_incidence_sigma_rad {
+        ac.uncertainty.thrust_incidence_rad = sigma;
     }
     let truth_aero = model.aero;
     let mut cfg = estimator_config(&ac, sc, opts).expect("config");

@@ -42,22 +42,23 @@ use integration_tests::calibration::{
 /// correct aircraft file", with a file that is correct: the truth's own
 /// aerodynamic force and moment at each frame and its engine geometry (the
 /// shipped file's thrust line is 2.0 deg, the truth's 2.5 deg, and the
-/// shipped aerodynamics are a fit within 2-5 %). Four noisy landings per
-/// surface, one exact. With an exact recorder calibration changes the braking mean by
-/// under 0.1 % (measured at most 0.02 / 0.01 / 0.04 % over 20 landings,
-/// `calibration_truth -- 20 --truth-aero --truth-thrust-line --exact`);
-/// with the recorder's noise and quantisation by under 0.3 % (at most 0.22
-/// / 0.25 / 0.29 % over 20). The check discriminates: with the shipped
-/// thrust line the exact case changes by up to 1.2 %, the thrust scale
-/// fitted to the thrust line's pitching moment on the approach. (With the
-/// recorder's 2 mg biases drawn as well the change is the biases'
-/// correction, up to 1.7 %, and the worst error falls from 3.8 to 2.1 % on
-/// snow-ice: that is what calibration is for.)
+/// shipped aerodynamics are a fit within 2-5 %), declared exact. Four
+/// noisy landings per surface, one exact. With an exact recorder
+/// calibration changes the braking mean by under 0.1 % (measured at most
+/// 0.02 / 0.01 / 0.04 % over 20 landings, `calibration_truth -- 20
+/// --truth-aero --truth-thrust-line --exact`); with the recorder's noise
+/// and quantisation by under 0.3 % (at most 0.22 / 0.25 / 0.29 % over 20).
+/// (With the recorder's 2 mg biases drawn as well the change is the
+/// biases' correction, up to 1.7 %, and the worst error falls from 3.8 to
+/// 2.1 % on snow-ice: that is what calibration is for.) A model that is
+/// wrong fails the 0.1 %: the next test's thrust line, declared exact,
+/// changes it by 1.24 %.
 #[test]
 fn calibration_leaves_a_correct_model_alone() {
     let model = TruthModel {
         aero: true,
         thrust_line: true,
+        thrust_incidence_sigma_rad: None,
     };
     // The exact recorder draws nothing, so one landing per surface is all
     // of them.
@@ -84,15 +85,58 @@ fn calibration_leaves_a_correct_model_alone() {
             }
         }
     }
-    // The shipped thrust line, exact recorder: the check would fail.
+}
+
+/// A thrust line 0.5 deg off (the shipped file's 2.0 deg against the
+/// truth's 2.5 deg) with the truth's own aerodynamics, exact recorder,
+/// snow-ice: the file declares its incidence to 0.5 deg
+/// (`uncertainty.thrust_incidence_rad`), a nuisance of the calibration, and
+/// calibration moves the braking mean towards the truth (measured +0.33 to
+/// +0.08 %, a change of 0.25 %). Declared exact, the approach's moment rows
+/// fit the thrust scale to the wrong thrust line (airborne thrust 1.037) and
+/// the mean moves away from the truth (+0.33 to -0.91 %, a change of
+/// 1.24 %), which is what the nuisance is for: with the built-in
+/// aerodynamics the pitch trim takes most of it up, with external
+/// aerodynamics (the FMU in a host's simulation) nothing else can.
+#[test]
+fn a_wrong_thrust_line_is_a_nuisance_of_the_calibration() {
     let (sc, opts, r) = approach_landing_with_truth_and_errors("snow-ice", 1, RecorderErrors::None);
-    let shipped = TruthModel {
-        aero: true,
-        thrust_line: false,
+    let run = |sigma: Option<f64>| {
+        let model = TruthModel {
+            aero: true,
+            thrust_line: false,
+            thrust_incidence_sigma_rad: sigma,
+        };
+        compare_with_truth_model(&sc, &opts, &r, &CalibrationConfig::default(), model)
     };
-    let c = compare_with_truth_model(&sc, &opts, &r, &CalibrationConfig::default(), shipped);
-    eprintln!("shipped thrust line: change {:+.3} %", 100.0 * c.change());
-    assert!(c.change().abs() > 1e-3, "{:+.3} %", 100.0 * c.change());
+    let declared = run(None);
+    let exact = run(Some(0.0));
+    for (name, c) in [("declared 0.5 deg", &declared), ("declared exact", &exact)] {
+        eprintln!(
+            "thrust line {name}: uncalibrated {:+.2} %, calibrated {:+.2} %, change {:+.3} %\n   {}",
+            100.0 * c.uncalibrated_error(),
+            100.0 * c.calibrated_error(),
+            100.0 * c.change(),
+            c.calibration.notes.join("; ")
+        );
+    }
+    assert!(
+        declared.calibrated_error().abs() < declared.uncalibrated_error().abs(),
+        "the nuisance: calibrated {:+.3} % vs uncalibrated {:+.3} %",
+        100.0 * declared.calibrated_error(),
+        100.0 * declared.uncalibrated_error()
+    );
+    assert!(
+        declared.change().abs() < 3e-3,
+        "{:+.3} %",
+        100.0 * declared.change()
+    );
+    assert!(
+        exact.calibrated_error().abs() > exact.uncalibrated_error().abs() + 5e-3,
+        "without the nuisance the thrust line is fitted: calibrated {:+.3} % vs uncalibrated {:+.3} %",
+        100.0 * exact.calibrated_error(),
+        100.0 * exact.uncalibrated_error()
+    );
 }
 
 #[test]

@@ -179,7 +179,8 @@ impl CalibrationLimits {
 }
 
 /// One equation: residual `r0` at the a priori factors, its derivative `a`
-/// per factor, and its derivative `rr_sens` per sigma of rolling resistance.
+/// per factor, its derivative `rr_sens` per sigma of rolling resistance and
+/// `tl_sens` per sigma of the thrust line's incidence (the two nuisances).
 #[derive(Clone, Debug)]
 pub struct Row {
     pub group: usize,
@@ -189,6 +190,7 @@ pub struct Row {
     /// Per parameter ([`NP`]: the ground-roll factors, then the airborne ones).
     pub a: [f64; NP],
     pub rr_sens: f64,
+    pub tl_sens: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -254,15 +256,28 @@ pub struct Fit {
     /// The free roll's rolling-resistance error, estimated with the factors:
     /// value and posterior sigma in prior sigmas (None without free roll).
     pub rolling_resistance: Option<(f64, f64)>,
+    /// The thrust line's incidence error, estimated with the factors: value
+    /// and posterior sigma in prior sigmas (None without a declared
+    /// incidence sigma or without airborne rows).
+    pub thrust_line: Option<(f64, f64)>,
     pub notes: Vec<String>,
 }
 
-/// The parameters and the rolling-resistance nuisance (index [`RR`]): the
+/// The parameters and the two nuisances (indices [`RR`], [`TL`]): the
 /// columns the sufficient statistics are kept over.
-pub const NE: usize = NP + 1;
+pub const NE: usize = NP + 2;
 /// Index of the rolling-resistance nuisance (its column `rr_sens`: per
 /// sigma of the file's rolling resistance; prior one sigma).
 const RR: usize = NP;
+/// Index of the thrust-line nuisance (its column `tl_sens`: per sigma of
+/// the file's `uncertainty.thrust_incidence_rad`; prior one sigma): the
+/// thrust's moment arm is uncertain, so the moment rows do not pin the
+/// thrust scale to the file's thrust line.
+const TL: usize = NP + 1;
+/// A nuisance parameter (estimated with the factors, marginalised out).
+const fn nuisance(i: usize) -> bool {
+    i >= NP
+}
 
 /// Sufficient statistics of one equation group's rows: the residual sum of
 /// squares and the lag-1 autocorrelation at any parameter offsets are
@@ -439,10 +454,21 @@ impl Stats {
     }
 
     /// Add one row (see [`Row`]).
-    pub fn add(&mut self, group: usize, kind: SegmentKind, frame: u64, r0: f64, a: &[f64; NP], rr_sens: f64) {
+    #[allow(clippy::too_many_arguments)]
+    pub fn add(
+        &mut self,
+        group: usize,
+        kind: SegmentKind,
+        frame: u64,
+        r0: f64,
+        a: &[f64; NP],
+        rr_sens: f64,
+        tl_sens: f64,
+    ) {
         let mut e = [0.0; NE];
         e[..NP].copy_from_slice(a);
         e[RR] = rr_sens;
+        e[TL] = tl_sens;
         self.groups[group].add(frame, r0, &e);
         let k = &mut self.kind_aa[kind_index(kind)][group];
         for j in 0..NP {
@@ -682,13 +708,13 @@ fn normal(st: &Stats, w: &[f64; NG], d: &[f64; NE]) -> ([[f64; NE]; NE], [f64; N
     (nm, b)
 }
 
-/// The priors' information on the packed free parameters and the nuisance
-/// (`idx`: their parameter indices, [`RR`] for the nuisance): `1 / sigma^2`
-/// on the diagonal, one sigma of the file's rolling resistance for the
-/// nuisance. The one place the prior enters the normal matrix.
+/// The priors' information on the packed free parameters and the nuisances
+/// (`idx`: their parameter indices, [`RR`] and [`TL`] for the nuisances):
+/// `1 / sigma^2` on the diagonal, one (their columns are per sigma) for
+/// the nuisances. The one place the prior enters the normal matrix.
 fn add_prior_information(a: &mut [[f64; NE]; NE], idx: &[usize], prior: &[f64; NP]) {
     for (p, &i) in idx.iter().enumerate() {
-        let s = if i == RR { 1.0 } else { prior[i] };
+        let s = if nuisance(i) { 1.0 } else { prior[i] };
         a[p][p] += 1.0 / (s * s);
     }
 }
@@ -709,6 +735,7 @@ fn solve(st: &Stats, w: &[f64; NG], d: &[f64; NE], free: &[bool; NP], prior: &[f
         cov: [[0.0; NP]; NP],
     };
     out.own[RR][RR] = 1.0;
+    out.own[TL][TL] = 1.0;
     for x in (0..NP).filter(|&x| !free[x]) {
         out.cov[x][x] = prior[x] * prior[x];
     }
@@ -717,7 +744,7 @@ fn solve(st: &Stats, w: &[f64; NG], d: &[f64; NE], free: &[bool; NP], prior: &[f
     }
     // The free parameters and the nuisance, packed; identity elsewhere in
     // the unpacked inverse.
-    let ext = |i: usize| i == RR || free[i];
+    let ext = |i: usize| nuisance(i) || free[i];
     let mut idx = [0usize; NE];
     let mut m = 0;
     for i in (0..NE).filter(|&i| ext(i)) {
@@ -902,6 +929,9 @@ pub struct StatsFit {
     /// The rolling-resistance nuisance (value, sigma, in prior sigmas;
     /// None without free-roll rows).
     pub rolling_resistance: Option<(f64, f64)>,
+    /// The thrust-line nuisance (value, sigma, in prior sigmas; None
+    /// without a term in any row).
+    pub thrust_line: Option<(f64, f64)>,
     /// With a combination: its posterior sigma over its prior sigma, every
     /// factor with a term free (the last pass); NaN otherwise.
     pub combination_ratio: f64,
@@ -1081,6 +1111,10 @@ pub fn fit_stats(
             .as_ref()
             .filter(|_| st.amax(RR) > 0.0)
             .map(|s| (s.x[RR], s.own_sigma(RR))),
+        thrust_line: last
+            .as_ref()
+            .filter(|_| st.amax(TL) > 0.0)
+            .map(|s| (s.x[TL], s.own_sigma(TL))),
         combination_ratio,
     };
     for j in 0..NP {
@@ -1141,7 +1175,7 @@ pub fn fit(
     let mut st = Stats::default();
     st.set_coupling(coupling_sigma);
     for r in rows {
-        st.add(r.group, r.kind, r.frame as u64, r.r0, &r.a, r.rr_sens);
+        st.add(r.group, r.kind, r.frame as u64, r.r0, &r.a, r.rr_sens, r.tl_sens);
     }
     let sf = fit_stats(&st, weight_n, chord_m, limits, prior_sigma, None);
     let mut notes = Vec::new();
@@ -1204,6 +1238,7 @@ pub fn fit(
         condition_number: sf.condition_number,
         group_rms: sf.group_rms,
         rolling_resistance: sf.rolling_resistance,
+        thrust_line: sf.thrust_line,
         notes,
     }
 }
@@ -1225,6 +1260,7 @@ mod tests {
             r0,
             a,
             rr_sens: 0.0,
+            tl_sens: 0.0,
         }
     }
 
@@ -1413,14 +1449,14 @@ mod tests {
             a[5] = -6400.0;
             a[NF] = 300.0 * (k as f64 * 0.11).sin();
             let r0 = 200.0 * (k as f64 * 0.07).sin() + 40.0 * (k as f64 * 2.39996).sin();
-            rows.push((frame, r0, a, 90.0 + k as f64));
+            rows.push((frame, r0, a, 90.0 + k as f64, 50.0 * (k as f64 * 0.13).cos()));
         }
         let mut all = Stats::default();
         let (mut first, mut second) = (Stats::default(), Stats::default());
-        for (i, (f, r0, a, rr)) in rows.iter().enumerate() {
-            all.add(3, SegmentKind::FreeRoll, *f as u64, *r0, a, *rr);
+        for (i, (f, r0, a, rr, tl)) in rows.iter().enumerate() {
+            all.add(3, SegmentKind::FreeRoll, *f as u64, *r0, a, *rr, *tl);
             let half = if i < 60 { &mut first } else { &mut second };
-            half.add(3, SegmentKind::FreeRoll, *f as u64, *r0, a, *rr);
+            half.add(3, SegmentKind::FreeRoll, *f as u64, *r0, a, *rr, *tl);
         }
         first.merge(&second);
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (1.0 + a.abs().max(b.abs()));
@@ -1428,7 +1464,9 @@ mod tests {
             // Direct: residuals, RMS, lag-1 correlation over consecutive frames.
             let res: Vec<f64> = rows
                 .iter()
-                .map(|(_, r0, a, rr)| r0 + (0..NP).map(|j| a[j] * x[j]).sum::<f64>() + rr * x[RR])
+                .map(|(_, r0, a, rr, tl)| {
+                    r0 + (0..NP).map(|j| a[j] * x[j]).sum::<f64>() + rr * x[RR] + tl * x[TL]
+                })
                 .collect();
             let rms = (res.iter().map(|r| r * r).sum::<f64>() / res.len() as f64).sqrt();
             let (mut num, mut den) = (0.0, 0.0);

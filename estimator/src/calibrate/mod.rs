@@ -240,6 +240,24 @@ fn air_quantities(e: &Estimate) -> [f64; 3] {
     ]
 }
 
+/// The airborne rows' [`air_quantities`] per sigma of the thrust line's
+/// incidence (`uncertainty.thrust_incidence_rad`): the tyre wrench is
+/// `m f - aero - thrust`, so it moves by minus the thrust wrench's
+/// incidence derivative. The free roll's thrust is along the runway to
+/// within `sin i`, a second-order change there, and gets none.
+pub(crate) fn thrust_line_sensitivity(ac: &Aircraft, s: &FdrSample) -> [f64; 3] {
+    let sigma = ac.uncertainty.thrust_incidence_rad;
+    if sigma == 0.0 {
+        return [0.0; 3];
+    }
+    let d = crate::aero::thrust_wrench_incidence_derivative(ac, &s.net_thrust_n);
+    [
+        -d.force_n.x() * sigma,
+        -d.force_n.z() * sigma,
+        -d.moment_n_m.y() * sigma,
+    ]
+}
+
 fn rolling_coefficients(ac: &Aircraft, gs: f64) -> [f64; 3] {
     let g = &ac.gear;
     [&g.nose, &g.left, &g.right].map(|l| l.tyre.rolling_resistance + l.tyre.rolling_resistance_per_mps * gs)
@@ -323,6 +341,7 @@ pub fn calibrate(
                     SegmentKind::GroundRun => {}
                     SegmentKind::Airborne => {
                         let q0 = air_quantities(&prior[f]);
+                        let tl = thrust_line_sensitivity(aircraft, s);
                         for (c, q) in q0.iter().enumerate() {
                             let mut a = [0.0; lsq::NP];
                             for (j, k) in FactorKind::ALL.iter().enumerate() {
@@ -338,6 +357,7 @@ pub fn calibrate(
                                 r0: *q,
                                 a,
                                 rr_sens: 0.0,
+                                tl_sens: tl[c],
                             });
                         }
                     }
@@ -356,6 +376,7 @@ pub fn calibrate(
                             r0: q0,
                             a,
                             rr_sens: -resist * cal.rolling_resistance_sigma_fraction,
+                            tl_sens: 0.0,
                         });
                     }
                     SegmentKind::Standing => {
@@ -388,6 +409,7 @@ pub fn calibrate(
                                 r0,
                                 a,
                                 rr_sens: 0.0,
+                                tl_sens: 0.0,
                             });
                         }
                     }
@@ -413,6 +435,7 @@ pub fn calibrate(
             r0: k.r0,
             a,
             rr_sens: 0.0,
+            tl_sens: 0.0,
         });
         pair_id += 1;
     }
@@ -541,6 +564,14 @@ pub fn calibrate(
             rr_mean * sd * f,
             rr_mean,
             rr_mean * f
+        ));
+    }
+    if let Some((d, sd)) = fit.thrust_line {
+        let f = aircraft.uncertainty.thrust_incidence_rad.to_degrees();
+        notes.push(format!(
+            "approach: the thrust line's incidence error, estimated with the factors as a nuisance: {:+.2} +- {:.2} deg (the file declares +- {f:.2} deg)",
+            d * f,
+            sd * f
         ));
     }
     notes.extend(fit.notes);

@@ -328,6 +328,7 @@ struct PendingRow {
     r0: [f64; 3],
     a: [[f64; NP]; 3],
     rr_sens: f64,
+    tl_sens: [f64; 3],
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -589,6 +590,7 @@ impl OnlineCalibrator {
                     r0: q0,
                     a,
                     rr_sens: 0.0,
+                    tl_sens: super::thrust_line_sensitivity(self.prior.aircraft(), s),
                 }
             } else {
                 let gs = s.ground_speed_mps;
@@ -604,6 +606,7 @@ impl OnlineCalibrator {
                     r0: [q0, 0.0, 0.0],
                     a,
                     rr_sens: -resist * self.config.rolling_resistance_sigma_fraction,
+                    tl_sens: [0.0; 3],
                 }
             };
             self.ring.push_back(row);
@@ -657,7 +660,15 @@ impl OnlineCalibrator {
                     &mut self.tentative
                 };
                 for c in 0..row.n {
-                    acc.add(row.group[c], kind, row.frame, row.r0[c], &row.a[c], row.rr_sens);
+                    acc.add(
+                        row.group[c],
+                        kind,
+                        row.frame,
+                        row.r0[c],
+                        &row.a[c],
+                        row.rr_sens,
+                        row.tl_sens[c],
+                    );
                 }
                 acc.frames += 1;
             }
@@ -851,7 +862,7 @@ mod tests {
                 .map(|j| a[j] * (truth[j] - lsq::param_kind(j).identity()))
                 .sum::<f64>()
                 + noise * ((k as f64 * 0.31 + 3.0).sin() + 0.5 * (k as f64 * 2.39996).sin());
-            st.add(3, SegmentKind::FreeRoll, k as u64, r0, &a, 150.0);
+            st.add(3, SegmentKind::FreeRoll, k as u64, r0, &a, 150.0, 0.0);
             st.frames += 1;
         }
         st
