@@ -2,7 +2,8 @@
 //! perturbed-file Monte Carlo landings: each correlated slot's mean over
 //! the phase before the phase's averaging (rms over runs), and the
 //! calibration's posterior per factor; perturbed files drawn with the
-//! spoiler increment's own error.
+//! spoiler increment's own error; for the first three runs, the mass term
+//! at fixed factors and through the calibration.
 //! `cargo run --release -p integration-tests --example sigma_probe -- dry 20`
 use estimator::calibrate::{estimate_calibrated, CalibrationConfig, FactorKind};
 use estimator::Aircraft;
@@ -24,12 +25,33 @@ fn main() {
         let cfg = runway_friction_sim::estimator_config(&ac, &sc, &opts).unwrap();
         let s = p.samples(&offline_samples(&r));
         let pac = p.aircraft(&ac);
-        let (c, _, est) = estimate_calibrated(&pac, &cfg, &s, &CalibrationConfig::default()).unwrap();
+        let (c, prior, est) = estimate_calibrated(&pac, &cfg, &s, &CalibrationConfig::default()).unwrap();
         let (t0, t1) = (r.summary.full_braking_start_s, r.summary.full_braking_end_s);
         let ph: Vec<_> = est
             .iter()
             .filter(|e| e.valid && e.time_s >= t0 && e.time_s <= t1)
             .collect();
+        if i < 3 {
+            // The mass term per percent of mass: the estimator's (at fixed
+            // factors, the a priori run) and the calibrated one (through
+            // the calibration, estimate_calibrated).
+            let per = |v: &[&estimator::Estimate]| {
+                v.iter()
+                    .map(|e| e.mu_braking_parts.correlated[estimator::sample::MASS_SLOT])
+                    .sum::<f64>()
+                    / v.len() as f64
+                    / (100.0 * pac.uncertainty.mass_fraction)
+            };
+            let pr: Vec<_> = prior
+                .iter()
+                .filter(|e| e.valid && e.time_s >= t0 && e.time_s <= t1)
+                .collect();
+            println!(
+                "  run {i}: mass term per percent of mass over full braking: at fixed factors {:+.2e}, through the calibration {:+.2e}",
+                per(&pr),
+                per(&ph)
+            );
+        }
         let n = ph.len() as f64;
         for (k, ss) in slot_ss.iter_mut().enumerate() {
             let m = ph.iter().map(|e| e.mu_braking_parts.correlated[k]).sum::<f64>() / n;

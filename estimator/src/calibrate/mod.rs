@@ -731,9 +731,8 @@ pub fn estimate_calibrated(
     // parameter of the fit), not the one at fixed factors that the
     // estimator's mass slot holds. The whole calibration is redone with
     // the mass stepped. On the simulator's perturbed-file landings the two
-    // differ in size and can differ in sign (per percent of mass, +1e-4 at
-    // fixed factors against -0.6e-4 on snow-ice and -2e-4 on dry through
-    // the calibration; tests/tests/calibration.rs holds one).
+    // differ in size and can differ in sign (the sigma_probe example prints
+    // both; tests/tests/calibration.rs holds one landing to it).
     let mass = |m: &[FdrSample]| -> Vec<FdrSample> {
         m.iter()
             .map(|x| FdrSample {
