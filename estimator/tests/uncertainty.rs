@@ -159,8 +159,7 @@ fn each_source_counts() {
 /// error moves every gear's normal load into its friction, the nose's
 /// too, so mu_braking (over the mains' load alone) moves by more than
 /// `1 + mu_b^2` per radian: by about `N / N_main` more. (The first form of
-/// the term was `1 + mu_b^2`, and on the simulator's landings understated
-/// the braking mean's attitude error by 15 %.)
+/// the term was `1 + mu_b^2`: 1.130 against 1.294 here, 14 % low.)
 #[test]
 fn attitude_terms_are_the_pitch_derivatives() {
     attitude_terms_match(&Case::default(), true);
