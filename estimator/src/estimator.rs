@@ -845,7 +845,7 @@ impl Estimator {
         let c_rb = self.config.runway.body_to_runway(&attitude);
         let x_rwy = c_rb * Vec3::<Body>::new(1.0, 0.0, 0.0);
         let (s_h, c_h) = x_rwy.y().atan2(x_rwy.x()).sin_cos();
-        let gear = gears_on_runway(&c_rb, &body_forces);
+        let gear = gears_on_runway(&c_rb, (c_h, s_h), &body_forces);
         let total_n: f64 = gear.iter().map(|g| g.normal_load_n).sum();
         let long: f64 = gear.iter().map(|g| g.longitudinal_friction_n).sum();
         let lat: f64 = gear.iter().map(|g| g.lateral_friction_n).sum();
@@ -905,7 +905,7 @@ impl Estimator {
             // nose's too, so mu_braking over the mains' load moves by
             // about (1 + mu_b^2 + N_nose / N_main) per radian, not
             // 1 + mu_b^2).
-            let d = pitch_derivatives(&c_rb, attitude.roll_rad, &body_forces, &gear);
+            let d = pitch_derivatives(&c_rb, x_rwy, (c_h, s_h), attitude.roll_rad, &body_forces, &gear);
             let d_pitch = (
                 (d.longitudinal_friction_n - mu * d.total_normal_load_n) / total_n,
                 (d.longitudinal_friction_n
@@ -1002,16 +1002,15 @@ struct PitchDerivatives {
 /// against the pitch stepped in the frames).
 fn pitch_derivatives(
     c_rb: &crate::frames::Rotation<Body, crate::frames::Runway>,
+    x_rwy: Vec3<crate::frames::Runway>,
+    (c_h, s_h): (f64, f64),
     roll_rad: f64,
     body_forces: &[Vec3<Body>; 3],
     gear: &[GearEstimate; 3],
 ) -> PitchDerivatives {
     let (s_r, c_r) = roll_rad.sin_cos();
     let axis = Vec3::<Body>::new(0.0, c_r, -s_r);
-    let e_x = Vec3::<Body>::new(1.0, 0.0, 0.0);
-    let x_rwy = *c_rb * e_x;
-    let dx_rwy = *c_rb * axis.cross(&e_x);
-    let (s_h, c_h) = x_rwy.y().atan2(x_rwy.x()).sin_cos();
+    let dx_rwy = *c_rb * axis.cross(&Vec3::<Body>::new(1.0, 0.0, 0.0));
     let h2 = x_rwy.x() * x_rwy.x() + x_rwy.y() * x_rwy.y();
     let dh = if h2 > 0.0 {
         (x_rwy.x() * dx_rwy.y() - x_rwy.y() * dx_rwy.x()) / h2
@@ -1037,13 +1036,13 @@ fn pitch_derivatives(
 }
 
 /// Each gear's body-axis force resolved on the runway: its normal load and
-/// its friction along and across the heading in the runway plane.
+/// its friction along and across the heading in the runway plane (`c_h`,
+/// `s_h`: the cosine and sine of the body x axis's heading there).
 fn gears_on_runway(
     c_rb: &crate::frames::Rotation<Body, crate::frames::Runway>,
+    (c_h, s_h): (f64, f64),
     body_forces: &[Vec3<Body>; 3],
 ) -> [GearEstimate; 3] {
-    let x_rwy = *c_rb * Vec3::<Body>::new(1.0, 0.0, 0.0);
-    let (s_h, c_h) = x_rwy.y().atan2(x_rwy.x()).sin_cos();
     let mut gear = [GearEstimate::default(); 3];
     for (ge, fb) in gear.iter_mut().zip(body_forces.iter()) {
         let fr = *c_rb * *fb;
